@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.18)
+project(moro-cli VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MORO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MORO_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(MORO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(MORO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+if(MORO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(muparser REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The kinematics library: model, forward pass, Jacobians, analysis, robot-file loader.
+file(GLOB MORO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(moro STATIC ${MORO_LIB_SOURCES})
+target_include_directories(moro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(moro PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser)
+
+# The command-line front end, one file per subcommand.
+file(GLOB MORO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+list(FILTER MORO_CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(moro_cli_lib STATIC ${MORO_CLI_SOURCES})
+target_include_directories(moro_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+target_link_libraries(moro_cli_lib PUBLIC moro CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(moro_cli_lib PUBLIC MORO_VERSION="${PROJECT_VERSION}")
+
+add_executable(moro-cli src/cli/main.cpp)
+target_link_libraries(moro-cli PRIVATE moro_cli_lib)
+
+if(MORO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MORO_BUILD_BENCHMARKS)
+  add_subdirectory(scripts/bench)
+endif()
+if(MORO_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()

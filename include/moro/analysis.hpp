@@ -1,0 +1,83 @@
+// Task Jacobians and their numerical analysis: rank, singular values, null space.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "moro/jacobian.hpp"
+#include "moro/robot.hpp"
+
+namespace moro {
+
+// A selection of Jacobian rows, in the order wanted: 0..5 = vx,vy,vz,wx,wy,wz.
+struct Task {
+  std::vector<int> rows;
+  static Task full() { return {{0, 1, 2, 3, 4, 5}}; }
+  int size() const { return static_cast<int>(rows.size()); }
+  std::vector<std::string> names() const;
+};
+
+// Parses `full`, `position`, `orientation` or a comma list of vx,vy,vz,wx,wy,wz (no repeats).
+// Throws std::invalid_argument "expected ..., got '...'".
+Task parse_task(const std::string& text);
+extern const char* const kRowNames[6];
+
+// The m x n task Jacobian: the rows of J that the task selects, in task order.
+Eigen::MatrixXd task_jacobian(const Jacobian& J, const Task& task);
+
+// Singular values and rank of a task Jacobian, as the contract defines them.
+struct RankInfo {
+  Eigen::VectorXd singular_values;  // descending, min(m, n) of them
+  double tolerance = 0;             // sigma > tolerance counts towards the rank
+  bool tolerance_given = false;     // --tol, or the default max(m,n)*eps*sigma_max
+  int rank = 0;                     // never above rank_max
+  int rank_max = 0;
+  bool singular = false;            // rank < rank_max
+  bool full_rank = false;           // rank == min(m, n) (moro's definition of "not singular")
+  std::optional<double> condition;  // sigma_max / sigma_min; none where rank < min(m, n)
+  double manipulability = 0;        // sqrt(det(J J^T)); 0 where m > n or rank < m
+};
+
+// Rank analysis of the m x n task Jacobian Jt. tol: absolute tolerance, or none for the default.
+RankInfo analyse_rank(const Eigen::MatrixXd& Jt, std::optional<double> tol, int rank_max);
+// As above, from singular values already computed (descending).
+RankInfo analyse_rank(const Eigen::VectorXd& singular_values, int m, int n,
+                      std::optional<double> tol, int rank_max);
+
+// The range joint i (1-based) is sampled from: its limits, else (-pi, pi] for revolute joints
+// and [-L, L] for prismatic ones, L = max(1, sum of |a| + |d| over the table).
+Limits sampling_range(const Robot& robot, int i);
+// A configuration drawn uniformly within the sampling ranges.
+Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng);
+
+// How rank_max was obtained, for the output.
+struct RankMax {
+  int rank_max = 0;
+  int samples = 0;
+  std::uint64_t seed = 0;
+  double relative_tolerance = 0;
+  std::string method() const;
+};
+// The largest rank of the task Jacobian of `target` over seeded generic configurations within the
+// limits (deterministic). Sigmas below relative_tolerance*sigma_max are round-off, not rank.
+RankMax estimate_rank_max(const Robot& robot, const Task& task, const Target& target,
+                          int samples = 64, std::uint64_t seed = 0x5eed);
+
+// Orthonormal basis of the null space of Jt (n x (n - rank)), columns ordered as the SVD gives
+// them, each with its largest-magnitude entry positive (same input, same bytes).
+struct NullSpace {
+  Eigen::MatrixXd basis;  // n x dimension
+  int rank = 0;
+  double residual = 0;    // max column norm of Jt * basis
+};
+// rank: the rank to use (from analyse_rank); the basis spans the right singular vectors beyond it.
+NullSpace null_space(const Eigen::MatrixXd& Jt, int rank);
+
+// Gives each column its largest-magnitude entry positive (first such entry on ties).
+void fix_signs(Eigen::MatrixXd& vectors);
+
+}  // namespace moro

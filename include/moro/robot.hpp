@@ -1,0 +1,81 @@
+// The robot model: an immutable classic-DH table with base and tool frames.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace moro {
+
+enum class JointType { Revolute, Prismatic };
+
+// Closed interval [lo, hi] of a joint value q_i (rad for revolute, length unit for prismatic).
+struct Limits {
+  double lo = 0;
+  double hi = 0;
+};
+
+// One classic DH row: A_i = Rz(theta_i) Tz(d_i) Tx(a) Rx(alpha), taking frame {i-1} to {i}.
+// Revolute: theta_i = q_i + theta.  Prismatic: d_i = q_i + d.  Angles in rad, lengths as written.
+struct DHJoint {
+  JointType type = JointType::Revolute;
+  double a = 0;
+  double alpha = 0;
+  double d = 0;
+  double theta = 0;
+  std::optional<Limits> limits;
+  std::optional<Eigen::Vector3d> com;  // centre of mass of link i, coordinates in frame {i}
+  std::string name;
+};
+
+// An immutable, validated serial robot. Joints and links are numbered 1..n as in the DH table;
+// frame {0} is the base frame, placed in the world by base(); the tool frame is tool() in {n}.
+class Robot {
+ public:
+  // Throws std::invalid_argument ("expected ..., got ...") on an empty table, a non-finite
+  // parameter, limits with lo > hi, or a base/tool that is not a rigid transform.
+  explicit Robot(std::vector<DHJoint> joints, std::string name = "",
+                 const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
+                 const Eigen::Isometry3d& tool = Eigen::Isometry3d::Identity());
+
+  int dof() const { return static_cast<int>(joints_.size()); }
+  const std::string& name() const { return name_; }
+  const std::vector<DHJoint>& joints() const { return joints_; }
+  // Joint i, 1-based (1..n); throws std::out_of_range otherwise.
+  const DHJoint& joint(int i) const;
+  bool is_revolute(int i) const { return joint(i).type == JointType::Revolute; }
+  const Eigen::Isometry3d& base() const { return base_; }  // pose of {0} in the world
+  const Eigen::Isometry3d& tool() const { return tool_; }  // pose of the tool frame in {n}
+  bool has_base() const { return has_base_; }
+  bool has_tool() const { return has_tool_; }
+
+  // Cosine and sine of the constant DH angles of row i (0-based index!), with multiples of
+  // pi/2 made exact so that structural zeros of J stay exactly zero (cos(pi/2) -> 0, not 6e-17).
+  struct Trig {
+    double ca, sa;  // alpha
+    double ct, st;  // theta: the offset for revolute joints, the fixed angle for prismatic ones
+  };
+  const Trig& trig(int row) const { return trig_[static_cast<size_t>(row)]; }
+
+  // Throws std::invalid_argument "expected N joint values, got M" if q has the wrong size.
+  void check_configuration_size(Eigen::Index size) const;
+
+ private:
+  std::vector<DHJoint> joints_;
+  std::vector<Trig> trig_;
+  std::string name_;
+  Eigen::Isometry3d base_;
+  Eigen::Isometry3d tool_;
+  bool has_base_ = false;
+  bool has_tool_ = false;
+};
+
+// cos/sin of x with results made exact at multiples of pi/2 (within 1e-12 rad).
+void exact_sincos(double x, double& s, double& c);
+
+// Throws std::invalid_argument unless T is rigid: orthonormal rotation (1e-9), det +1, last
+// row 0 0 0 1. `what` names the matrix in the message.
+void check_rigid(const Eigen::Matrix4d& T, const std::string& what);
+
+}  // namespace moro

@@ -1,0 +1,76 @@
+// moro-cli fk: world pose of the tool, or of every frame with --all-frames.
+#include <memory>
+
+#include "commands.hpp"
+#include "json_writer.hpp"
+#include "moro/kinematics.hpp"
+#include "table.hpp"
+
+namespace moro::cli {
+
+namespace {
+struct FkOptions {
+  CommonOptions common;
+  bool all_frames = false;
+};
+
+void write_json(JsonWriter& w, const Configuration& c, const Frames& f, bool all) {
+  const Pose& T = f.T_tool();
+  w.begin_object().key("q").vector(c.given);
+  w.key("T").matrix(T.matrix()).key("position").vector(T.p).key("rotation").matrix(T.R);
+  if (all) {
+    w.key("frames").begin_array();
+    for (int i = 0; i <= f.dof(); ++i)
+      w.begin_object()
+          .key("frame").value(i)
+          .key("T").matrix(f.T_wi(i).matrix())
+          .key("origin").vector(f.r_o(i))
+          .key("z").vector(f.z(i))
+          .end_object();
+    w.end_array();
+  }
+  w.end_object().end_line();
+}
+
+void write_table(std::string& out, const Robot& robot, const FkOptions& o, const Configuration& c,
+                 const Frames& f) {
+  const int p = o.common.precision;
+  out += table_header(robot, o.common, c);
+  if (o.all_frames) {
+    for (int i = 0; i <= f.dof(); ++i) {
+      out += "T_w" + std::to_string(i) + " (frame {" + std::to_string(i) + "} in the world):\n";
+      out += format_matrix(f.T_wi(i).matrix(), {}, {}, p);
+    }
+  }
+  out += "T (tool in the world):\n" + format_matrix(f.T_tool().matrix(), {}, {}, p);
+  out += "position: " + format_vector(f.T_tool().p, p) + "\n\n";
+}
+}  // namespace
+
+void add_fk(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<FkOptions>();
+  CLI::App* sub = app.add_subcommand("fk", "forward kinematics: world pose of the tool (4x4)");
+  add_common_options(sub, o->common);
+  sub->add_flag("--all-frames", o->all_frames, "also print every frame {0}..{n}: base*T_0^i");
+  sub->footer(
+      "Examples:\n"
+      "  moro-cli fk robots/puma560.yaml --q=0,0,0,0,0,0\n"
+      "  moro-cli fk robots/planar_2r.yaml --q=30,45 --deg --all-frames\n"
+      "  printf '0 0\\n0.1 0.2\\n' | moro-cli fk robots/planar_2r.yaml --format=json");
+  registry.push_back({sub, [o]() {
+                        const Robot robot = load(o->common);
+                        Output out;
+                        Frames f(robot.dof());
+                        JsonWriter w(out.buffer(), o->common.precision);
+                        const bool json = o->common.fmt() == Format::Json;
+                        for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
+                          forward(robot, c.q, f);
+                          if (json)
+                            write_json(w, c, f, o->all_frames);
+                          else
+                            write_table(out.buffer(), robot, *o, c, f);
+                        });
+                      }});
+}
+
+}  // namespace moro::cli

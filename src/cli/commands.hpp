@@ -1,0 +1,14 @@
+// One function per subcommand: adds its options to the app and registers what it runs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "common.hpp"
+
+namespace moro::cli {
+
+void add_fk(CLI::App& app, Registry& registry);
+void add_jacobian(CLI::App& app, Registry& registry);
+void add_point_jacobian(CLI::App& app, Registry& registry);
+
+}  // namespace moro::cli

@@ -1,0 +1,84 @@
+#include "moro/kinematics.hpp"
+
+#include <cmath>
+
+namespace moro {
+
+Eigen::Isometry3d Pose::isometry() const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = p;
+  return T;
+}
+
+Eigen::Matrix4d Pose::matrix() const { return isometry().matrix(); }
+
+namespace {
+// cos/sin of theta_i = q + offset, by the angle-addition formula so that an exact offset (say
+// pi/2) stays exact at q = 0.
+inline void joint_angle(double q, const Robot::Trig& t, double& c, double& s) {
+  const double sq = std::sin(q), cq = std::cos(q);
+  c = cq * t.ct - sq * t.st;
+  s = sq * t.ct + cq * t.st;
+}
+}  // namespace
+
+void forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Frames& out) {
+  robot.check_configuration_size(q.size());
+  const int n = robot.dof();
+  if (out.dof() != n) out = Frames(n);
+
+  Pose& P0 = out.T_[0];
+  P0.R = robot.base().linear();
+  P0.p = robot.base().translation();
+
+  const auto& joints = robot.joints();
+  for (int i = 0; i < n; ++i) {
+    const DHJoint& j = joints[static_cast<size_t>(i)];
+    const Robot::Trig& t = robot.trig(i);
+    double ct, st, d;
+    if (j.type == JointType::Revolute) {
+      joint_angle(q[i], t, ct, st);
+      d = j.d;
+    } else {
+      ct = t.ct;
+      st = t.st;
+      d = q[i] + j.d;
+    }
+    const Pose& prev = out.T_[static_cast<size_t>(i)];
+    Pose& cur = out.T_[static_cast<size_t>(i) + 1];
+    // Columns of R_{i-1} Rz(theta) Rx(alpha): x' and y' after Rz, then y, z after Rx.
+    const Eigen::Vector3d x0 = prev.R.col(0), y0 = prev.R.col(1), z0 = prev.R.col(2);
+    const Eigen::Vector3d x = ct * x0 + st * y0;
+    const Eigen::Vector3d yr = ct * y0 - st * x0;
+    cur.R.col(0) = x;
+    cur.R.col(1) = t.ca * yr + t.sa * z0;
+    cur.R.col(2) = t.ca * z0 - t.sa * yr;
+    cur.p = prev.p + d * z0 + j.a * x;
+  }
+  const Pose& last = out.T_[static_cast<size_t>(n)];
+  out.tool_.R = last.R * robot.tool().linear();
+  out.tool_.p = last.p + last.R * robot.tool().translation();
+}
+
+Frames forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  Frames f(robot.dof());
+  forward(robot, q, f);
+  return f;
+}
+
+Eigen::Matrix4d dh_transform(const Robot& robot, int i, double q_i) {
+  const DHJoint& j = robot.joint(i);
+  const double theta = j.type == JointType::Revolute ? q_i + j.theta : j.theta;
+  const double d = j.type == JointType::Prismatic ? q_i + j.d : j.d;
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double ca = std::cos(j.alpha), sa = std::sin(j.alpha);
+  Eigen::Matrix4d A;
+  A << ct, -st * ca, st * sa, j.a * ct,  //
+      st, ct * ca, -ct * sa, j.a * st,   //
+      0, sa, ca, d,                      //
+      0, 0, 0, 1;
+  return A;
+}
+
+}  // namespace moro

@@ -1,0 +1,100 @@
+#include "moro/robot.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace moro {
+
+namespace {
+constexpr double kRigidTol = 1e-9;
+
+std::string joint_label(size_t row) { return "joint " + std::to_string(row + 1); }
+
+void check_finite(double v, size_t row, const char* field) {
+  if (!std::isfinite(v))
+    throw std::invalid_argument(joint_label(row) + " " + field + ": expected a finite number, got " +
+                                std::to_string(v));
+}
+}  // namespace
+
+void exact_sincos(double x, double& s, double& c) {
+  const double quarter = x / (M_PI / 2);
+  const double k = std::round(quarter);
+  if (std::abs(x - k * (M_PI / 2)) < 1e-12 && std::abs(k) < 1e6) {
+    const long m = static_cast<long>(k) % 4;
+    const long r = m < 0 ? m + 4 : m;
+    static constexpr double kS[4] = {0, 1, 0, -1};
+    static constexpr double kC[4] = {1, 0, -1, 0};
+    s = kS[r];
+    c = kC[r];
+    return;
+  }
+  s = std::sin(x);
+  c = std::cos(x);
+}
+
+void check_rigid(const Eigen::Matrix4d& T, const std::string& what) {
+  if (!T.allFinite()) throw std::invalid_argument(what + ": expected finite entries, got NaN or inf");
+  const Eigen::RowVector4d last = T.row(3);
+  if (last != Eigen::RowVector4d(0, 0, 0, 1))
+    throw std::invalid_argument(what + ": expected last row [0, 0, 0, 1], got [" +
+                                std::to_string(last(0)) + ", " + std::to_string(last(1)) + ", " +
+                                std::to_string(last(2)) + ", " + std::to_string(last(3)) + "]");
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+  const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (err > kRigidTol)
+    throw std::invalid_argument(what + ": expected an orthonormal rotation (|R^T R - I| <= 1e-9), got " +
+                                "an error of " + std::to_string(err) +
+                                " (write entries such as sqrt(2)/2 in full, or use {xyz, rpy})");
+  const double det = R.determinant();
+  if (det < 0)
+    throw std::invalid_argument(what + ": expected a rotation with determinant +1, got " +
+                                std::to_string(det) + " (a reflection)");
+}
+
+Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometry3d& base,
+             const Eigen::Isometry3d& tool)
+    : joints_(std::move(joints)), name_(std::move(name)), base_(base), tool_(tool) {
+  if (joints_.empty()) throw std::invalid_argument("expected at least one joint, got none");
+  check_rigid(base_.matrix(), "base");
+  check_rigid(tool_.matrix(), "tool");
+  has_base_ = base_.matrix() != Eigen::Matrix4d::Identity();
+  has_tool_ = tool_.matrix() != Eigen::Matrix4d::Identity();
+  trig_.reserve(joints_.size());
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    const DHJoint& j = joints_[i];
+    check_finite(j.a, i, "a");
+    check_finite(j.alpha, i, "alpha");
+    check_finite(j.d, i, "d");
+    check_finite(j.theta, i, "theta");
+    if (j.limits) {
+      check_finite(j.limits->lo, i, "limits");
+      check_finite(j.limits->hi, i, "limits");
+      if (j.limits->lo > j.limits->hi)
+        throw std::invalid_argument(joint_label(i) + " limits: expected min <= max, got [" +
+                                    std::to_string(j.limits->lo) + ", " +
+                                    std::to_string(j.limits->hi) + "]");
+    }
+    if (j.com && !j.com->allFinite())
+      throw std::invalid_argument(joint_label(i) + " com: expected finite coordinates");
+    Trig t{};
+    exact_sincos(j.alpha, t.sa, t.ca);
+    exact_sincos(j.theta, t.st, t.ct);
+    trig_.push_back(t);
+  }
+}
+
+const DHJoint& Robot::joint(int i) const {
+  if (i < 1 || i > dof())
+    throw std::out_of_range("expected a joint number in 1.." + std::to_string(dof()) + ", got " +
+                            std::to_string(i));
+  return joints_[static_cast<size_t>(i - 1)];
+}
+
+void Robot::check_configuration_size(Eigen::Index size) const {
+  if (size != dof())
+    throw std::invalid_argument("expected " + std::to_string(dof()) + " joint values, got " +
+                                std::to_string(size));
+}
+
+}  // namespace moro

@@ -1,0 +1,266 @@
+#include "moro/robot_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+
+namespace moro {
+
+namespace {
+
+constexpr std::uintmax_t kMaxFileSize = 16u << 20;
+
+// Levenshtein distance, for "did you mean" hints on misspelt keys.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    default: return "an undefined value";
+  }
+}
+
+class Loader {
+ public:
+  explicit Loader(std::string source) : source_(std::move(source)) {}
+
+  Robot load(const YAML::Node& root) {
+    if (!root.IsMap()) fail(root, "expected a mapping with a 'joints' list at the top, got " + describe(root));
+    check_keys(root, {"name", "angle_unit", "joints", "base", "tool"}, "top level");
+    if (const YAML::Node unit = root["angle_unit"]) {
+      const std::string u = scalar(unit, "angle_unit");
+      if (u == "deg" || u == "degree" || u == "degrees")
+        deg_ = true;
+      else if (u != "rad" && u != "radian" && u != "radians")
+        fail(unit, "angle_unit: expected rad or deg, got '" + u + "'");
+    }
+    std::string name;
+    if (const YAML::Node n = root["name"]) name = scalar(n, "name");
+    const YAML::Node joints = root["joints"];
+    if (!joints) fail(root, "expected a 'joints' list (one DH row per joint), got none");
+    if (!joints.IsSequence() || joints.size() == 0)
+      fail(joints, "joints: expected a non-empty list of DH rows, got " + describe(joints));
+    std::vector<DHJoint> rows;
+    for (size_t i = 0; i < joints.size(); ++i) rows.push_back(joint(joints[i], i + 1));
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity(), tool = base;
+    if (const YAML::Node b = root["base"]) base = transform(b, "base");
+    if (const YAML::Node t = root["tool"]) tool = transform(t, "tool");
+    try {
+      return Robot(std::move(rows), name, base, tool);
+    } catch (const std::invalid_argument& e) {
+      fail(root, e.what());
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& msg) const {
+    std::ostringstream os;
+    os << source_;
+    const YAML::Mark m = node.Mark();
+    if (!m.is_null() && m.line >= 0) os << ':' << m.line + 1 << ':' << m.column + 1;
+    os << ": " << msg;
+    throw RobotFileError(os.str());
+  }
+
+  void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed,
+                  const std::string& where) const {
+    std::set<std::string> seen;
+    for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) fail(kv.first, where + ": expected a key name, got " + describe(kv.first));
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) fail(kv.first, where + ": duplicate key '" + key + "'");
+      if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) !=
+          allowed.end())
+        continue;
+      std::string list, best;
+      size_t best_d = 3;
+      for (const char* a : allowed) {
+        list += list.empty() ? a : std::string(", ") + a;
+        const size_t d = edit_distance(key, a);
+        if (d < best_d) best_d = d, best = a;
+      }
+      fail(kv.first, where + ": unknown key '" + key + "'" +
+                         (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+                         "; expected one of " + list);
+    }
+  }
+
+  std::string scalar(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) fail(node, what + ": expected a text value, got " + describe(node));
+    return node.Scalar();
+  }
+
+  double number(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) fail(node, what + ": expected a number or an expression, got " + describe(node));
+    try {
+      return evaluate_expression(node.Scalar());
+    } catch (const std::invalid_argument& e) {
+      fail(node, what + ": " + e.what());
+    }
+  }
+
+  double angle(const YAML::Node& node, const std::string& what) const {
+    const double v = number(node, what);
+    return deg_ ? v * (M_PI / 180.0) : v;
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, size_t count, const std::string& what,
+                              bool angles = false) const {
+    if (!node.IsSequence() || node.size() != count)
+      fail(node, what + ": expected a list of " + std::to_string(count) + " numbers, got " +
+                     (node.IsSequence() ? "a list of " + std::to_string(node.size())
+                                        : describe(node)));
+    std::vector<double> out;
+    for (size_t i = 0; i < count; ++i)
+      out.push_back(angles ? angle(node[i], what) : number(node[i], what));
+    return out;
+  }
+
+  DHJoint joint(const YAML::Node& node, size_t index) const {
+    const std::string where = "joint " + std::to_string(index);
+    if (!node.IsMap()) fail(node, where + ": expected a mapping of DH parameters, got " + describe(node));
+    check_keys(node, {"type", "a", "alpha", "d", "theta", "limits", "com", "name"}, where);
+    DHJoint j;
+    const YAML::Node type = node["type"];
+    if (!type) fail(node, where + ": expected a 'type' (revolute or prismatic), got none");
+    std::string t = scalar(type, where + ": type");
+    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (t == "revolute" || t == "r")
+      j.type = JointType::Revolute;
+    else if (t == "prismatic" || t == "p")
+      j.type = JointType::Prismatic;
+    else
+      fail(type, where + ": type: expected revolute or prismatic (r or p), got '" + type.Scalar() + "'");
+    if (const YAML::Node v = node["a"]) j.a = number(v, where + ": a");
+    if (const YAML::Node v = node["alpha"]) j.alpha = angle(v, where + ": alpha");
+    if (const YAML::Node v = node["d"]) j.d = number(v, where + ": d");
+    if (const YAML::Node v = node["theta"]) j.theta = angle(v, where + ": theta");
+    if (const YAML::Node v = node["limits"]) {
+      const auto lim = numbers(v, 2, where + ": limits", j.type == JointType::Revolute);
+      if (lim[0] > lim[1])
+        fail(v, where + ": limits: expected [min, max] with min <= max, got [" + v[0].Scalar() +
+                    ", " + v[1].Scalar() + "]");
+      j.limits = Limits{lim[0], lim[1]};
+    }
+    if (const YAML::Node v = node["com"]) {
+      const auto c = numbers(v, 3, where + ": com");
+      j.com = Eigen::Vector3d(c[0], c[1], c[2]);
+    }
+    if (const YAML::Node v = node["name"]) j.name = scalar(v, where + ": name");
+    return j;
+  }
+
+  Eigen::Isometry3d transform(const YAML::Node& node, const std::string& what) const {
+    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+    if (node.IsMap()) {
+      check_keys(node, {"xyz", "rpy"}, what);
+      if (const YAML::Node v = node["xyz"]) {
+        const auto p = numbers(v, 3, what + ": xyz");
+        T.topRightCorner<3, 1>() << p[0], p[1], p[2];
+      }
+      if (const YAML::Node v = node["rpy"]) {
+        const auto a = numbers(v, 3, what + ": rpy", true);
+        T.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()))
+                                      .toRotationMatrix();
+      }
+    } else {
+      if (!node.IsSequence() || node.size() != 4)
+        fail(node, what + ": expected a 4x4 matrix (a list of 4 rows) or {xyz: [...], rpy: [...]}, got " +
+                       (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
+      for (size_t r = 0; r < 4; ++r) {
+        const auto row = numbers(node[r], 4, what + ": row " + std::to_string(r + 1));
+        for (size_t c = 0; c < 4; ++c) T(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+      }
+    }
+    try {
+      check_rigid(T, what);
+    } catch (const std::invalid_argument& e) {
+      fail(node, e.what());
+    }
+    Eigen::Isometry3d iso;
+    iso.matrix() = T;
+    return iso;
+  }
+
+  std::string source_;
+  bool deg_ = false;
+};
+
+}  // namespace
+
+Robot parse_robot(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream os;
+    os << source;
+    if (!e.mark.is_null()) os << ':' << e.mark.line + 1 << ':' << e.mark.column + 1;
+    os << ": invalid YAML: " << e.msg;
+    throw RobotFileError(os.str());
+  }
+  if (docs.empty()) throw RobotFileError(source + ": expected a robot description, got an empty file");
+  if (docs.size() > 1)
+    throw RobotFileError(source + ": expected one YAML document, got " + std::to_string(docs.size()));
+  try {
+    return Loader(source).load(docs.front());
+  } catch (const YAML::Exception& e) {
+    // Defensive: any yaml-cpp conversion error still names the place.
+    std::ostringstream os;
+    os << source;
+    if (!e.mark.is_null()) os << ':' << e.mark.line + 1 << ':' << e.mark.column + 1;
+    os << ": " << e.msg;
+    throw RobotFileError(os.str());
+  }
+}
+
+Robot load_robot(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw RobotFileError(path + ": cannot read the robot file: no such file");
+  if (fs::is_directory(st)) throw RobotFileError(path + ": expected a robot file, got a directory");
+  if (!fs::is_regular_file(st)) throw RobotFileError(path + ": expected a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxFileSize)
+    throw RobotFileError(path + ": expected a robot file of at most 16 MiB, got " +
+                         std::to_string(size) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RobotFileError(path + ": cannot read the robot file: permission denied or I/O error");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  const size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
+    throw RobotFileError(path + ":" + std::to_string(line) +
+                         ": expected a YAML text file, got binary data (a NUL byte)");
+  }
+  return parse_robot(text, path);
+}
+
+}  // namespace moro

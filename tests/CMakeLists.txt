@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB MORO_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(moro_unit_tests ${MORO_UNIT_TESTS})
+target_include_directories(moro_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(moro_unit_tests PRIVATE moro_cli_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(moro_unit_tests PRIVATE MORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(moro_unit_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests run the built moro-cli as a user would.
+file(GLOB MORO_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
+if(MORO_E2E_TESTS)
+  add_executable(moro_e2e_tests ${MORO_E2E_TESTS})
+  target_include_directories(moro_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(moro_e2e_tests PRIVATE moro nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(moro_e2e_tests PRIVATE MORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             MORO_CLI="$<TARGET_FILE:moro-cli>")
+  add_dependencies(moro_e2e_tests moro-cli)
+  gtest_discover_tests(moro_e2e_tests DISCOVERY_TIMEOUT 60)
+endif()
