@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages moro-cli builds and tests with; installs only what is missing.
+# Usage: scripts/install-deps.sh [--bench]   (--bench adds Google Benchmark and Orocos KDL)
+set -euo pipefail
+pkgs=(build-essential cmake libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
+      libmuparser-dev libgtest-dev)
+if [[ "${1:-}" == "--bench" ]]; then pkgs+=(libbenchmark-dev liborocos-kdl-dev hyperfine); fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
