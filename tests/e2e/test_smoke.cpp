@@ -1,0 +1,30 @@
+// A first end-to-end check: the 2R Jacobian through the real executable, against the closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+
+using moro::test::run_cli;
+
+TEST(CliSmoke, Planar2RJacobianMatchesClosedForm) {
+  const double q1 = 0.3, q2 = -1.1;
+  const auto r = run_cli({"jacobian", moro::test::robot("planar_2r.yaml"), "--format=json",
+                          "--q=" + std::to_string(q1) + "," + std::to_string(q2)});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& J = j.at("J");
+  // a1 = a2 = 1
+  EXPECT_NEAR(J[0][0].get<double>(), -std::sin(q1) - std::sin(q1 + q2), 1e-12);
+  EXPECT_NEAR(J[0][1].get<double>(), -std::sin(q1 + q2), 1e-12);
+  EXPECT_NEAR(J[1][0].get<double>(), std::cos(q1) + std::cos(q1 + q2), 1e-12);
+  EXPECT_NEAR(J[1][1].get<double>(), std::cos(q1 + q2), 1e-12);
+}
+
+TEST(CliSmoke, MissingRobotFileIsExit3WithEmptyStdout) {
+  const auto r = run_cli({"jacobian", "/nonexistent/robot.yaml", "--q=0,0"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err.rfind("moro-cli: error: /nonexistent/robot.yaml", 0), 0u) << r.err;
+}
