@@ -1,5 +1,7 @@
 // moro-cli fk: world pose of the tool, or of every frame with --all-frames.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "json_writer.hpp"
@@ -22,10 +24,14 @@ void write_json(JsonWriter& w, const Configuration& c, const Frames& f, bool all
     w.key("frames").begin_array();
     for (int i = 0; i <= f.dof(); ++i)
       w.begin_object()
-          .key("frame").value(i)
-          .key("T").matrix(f.T_wi(i).matrix())
-          .key("origin").vector(f.r_o(i))
-          .key("z").vector(f.z(i))
+          .key("frame")
+          .value(i)
+          .key("T")
+          .matrix(f.T_wi(i).matrix())
+          .key("origin")
+          .vector(f.r_o(i))
+          .key("z")
+          .vector(f.z(i))
           .end_object();
     w.end_array();
   }
@@ -37,10 +43,17 @@ void write_table(std::string& out, const Robot& robot, const FkOptions& o, const
   const int p = o.common.precision;
   out += table_header(robot, o.common, c);
   if (o.all_frames) {
-    for (int i = 0; i <= f.dof(); ++i) {
-      out += "T_w" + std::to_string(i) + " (frame {" + std::to_string(i) + "} in the world):\n";
-      out += format_matrix(f.T_wi(i).matrix(), {}, {}, p);
+    // One row per frame: what the Jacobian is built from (origin r_o(i), joint axis z(i)).
+    const int n = f.dof();
+    Eigen::MatrixXd rows(n + 1, 6);
+    std::vector<std::string> labels;
+    for (int i = 0; i <= n; ++i) {
+      rows.row(i) << f.r_o(i).transpose(), f.z(i).transpose();
+      labels.push_back("{" + std::to_string(i) + "}");
     }
+    out += "frames {0}.." + std::string("{") + std::to_string(n) +
+           "} in the world: origin o and axis z (full poses: --format=json)\n";
+    out += format_matrix(rows, labels, {"o_x", "o_y", "o_z", "z_x", "z_y", "z_z"}, p);
   }
   out += "T (tool in the world):\n" + format_matrix(f.T_tool().matrix(), {}, {}, p);
   out += "position: " + format_vector(f.T_tool().p, p) + "\n\n";

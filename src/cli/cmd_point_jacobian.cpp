@@ -49,11 +49,14 @@ void add_point_jacobian(CLI::App& app, Registry& registry) {
                             w.key("point").vector(t.point).key("position").vector(pos);
                             w.key("J").matrix(J).end_object().end_line();
                           } else {
-                            out.buffer() += table_header(robot, o->common, c) + "J of the " +
-                                            describe_target(t, p) + ", world axes; position " +
-                                            format_vector(pos, p) + ":\n" +
-                                            format_matrix(J, row_labels(), joint_labels(robot.dof()), p) +
-                                            "\n";
+                            const std::string k = std::to_string(t.link);
+                            out.buffer() +=
+                                table_header(robot, o->common, c) + "link " + k +
+                                (o->target.is_com() ? ", centre of mass " : ", point ") +
+                                format_vector(t.point, p) + " (in frame {" + k +
+                                "}), world position " + format_vector(pos, p) + "\n" +
+                                "J (v of the point, w of link " + k + ", world axes):\n" +
+                                format_matrix(J, row_labels(), joint_labels(robot.dof()), p) + "\n";
                           }
                         });
                       }});

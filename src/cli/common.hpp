@@ -83,6 +83,10 @@ struct TargetOptions {
   int link = 0;
   std::string point;
   int com = 0;
+  // Set by add_target_options: tell "--com=0" from no --com.
+  CLI::Option* link_option = nullptr;
+  CLI::Option* com_option = nullptr;
+  bool is_com() const { return com_option ? com_option->count() > 0 : com != 0; }
 };
 void add_target_options(CLI::App* sub, TargetOptions& t);
 // The target the options name (the tool when none given, unless `required`). Throws UsageError.

@@ -20,30 +20,36 @@ std::string format_matrix(const Eigen::Ref<const Eigen::MatrixXd>& M,
                           const std::vector<std::string>& col_labels, int precision,
                           const std::string& indent) {
   const double scale = M.size() ? M.cwiseAbs().maxCoeff() : 1.0;
-  std::vector<std::vector<std::string>> cells(static_cast<size_t>(M.rows()));
-  size_t width = 0;
-  for (const auto& c : col_labels) width = std::max(width, c.size());
-  for (Eigen::Index r = 0; r < M.rows(); ++r)
-    for (Eigen::Index c = 0; c < M.cols(); ++c) {
-      cells[static_cast<size_t>(r)].push_back(table_number(M(r, c), precision, scale));
-      width = std::max(width, cells[static_cast<size_t>(r)].back().size());
+  const size_t rows = static_cast<size_t>(M.rows()), cols = static_cast<size_t>(M.cols());
+  std::vector<std::vector<std::string>> cells(rows, std::vector<std::string>(cols));
+  // Each column as wide as its widest entry or label, so that signs and decimals line up.
+  std::vector<size_t> width(cols, 0);
+  for (size_t c = 0; c < cols && c < col_labels.size(); ++c) width[c] = col_labels[c].size();
+  for (size_t r = 0; r < rows; ++r)
+    for (size_t c = 0; c < cols; ++c) {
+      cells[r][c] = table_number(M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)),
+                                 precision, scale);
+      width[c] = std::max(width[c], cells[r][c].size());
     }
   size_t label_width = 0;
   for (const auto& l : row_labels) label_width = std::max(label_width, l.size());
-  auto pad = [](const std::string& s, size_t w) { return std::string(w - std::min(w, s.size()), ' ') + s; };
+  auto pad = [](const std::string& s, size_t w) {
+    return std::string(w - std::min(w, s.size()), ' ') + s;
+  };
   std::string out;
   if (!col_labels.empty()) {
     out += indent + std::string(label_width, ' ');
-    for (const auto& c : col_labels) out += "  " + pad(c, width);
+    for (size_t c = 0; c < cols; ++c)
+      out += "  " + pad(c < col_labels.size() ? col_labels[c] : "", width[c]);
     out += '\n';
   }
-  for (size_t r = 0; r < cells.size(); ++r) {
+  for (size_t r = 0; r < rows; ++r) {
     out += indent;
     if (!row_labels.empty()) {
       const std::string& l = r < row_labels.size() ? row_labels[r] : std::string();
       out += l + std::string(label_width - l.size(), ' ');
     }
-    for (const auto& cell : cells[r]) out += "  " + pad(cell, width);
+    for (size_t c = 0; c < cols; ++c) out += "  " + pad(cells[r][c], width[c]);
     out += '\n';
   }
   return out;
