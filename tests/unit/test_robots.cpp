@@ -2,14 +2,17 @@
 // kinematics matches values published or derived by hand from the source's DH table.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <random>
 #include <string>
 
+#include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
 #include "moro/robot_file.hpp"
 
@@ -360,6 +363,57 @@ TEST(RobotLibrary, CartesianAndCylindricalClosedForms) {
     const auto f = moro::forward(cyl, q);
     expect_near(f.T_tool().p, Vector3d(-s1 * q(2), c1 * q(2), 0.5 + q(1)), kTol, "cylindrical p");
     EXPECT_LT((f.T_tool().R - R).cwiseAbs().maxCoeff(), kTol);
+  }
+}
+
+// sigma_min / sigma_max of the selected Jacobian rows (all 6 if rows is empty).
+double inverse_condition(const moro::Robot& robot, const VectorXd& q, std::vector<int> rows = {}) {
+  const moro::Jacobian J = moro::jacobian(robot, moro::forward(robot, q));
+  if (rows.empty()) rows = {0, 1, 2, 3, 4, 5};
+  Eigen::MatrixXd Js(rows.size(), J.cols());
+  for (size_t r = 0; r < rows.size(); ++r) Js.row(static_cast<Eigen::Index>(r)) = J.row(rows[r]);
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(Js).singularValues();
+  return s(s.size() - 1) / s(0);
+}
+
+// The singular families the textbooks name (docs/robots.md), each checked against generic
+// configurations of the same robot: singular means sigma_min / sigma_max at round-off level.
+TEST(RobotLibrary, TextbookSingularFamilies) {
+  constexpr double kSingular = 1e-10, kRegular = 1e-4;
+  struct Family {
+    const char* file;
+    const char* what;
+    std::function<void(VectorXd&)> impose;
+    std::vector<int> rows;
+  };
+  const double puma_elbow = std::atan2(-0.4318, 0.0203);  // d4 c3 + a3 s3 = 0
+  const std::vector<Family> families = {
+      {"puma560.yaml", "wrist q5 = 0", [](VectorXd& q) { q(4) = 0; }, {}},
+      {"puma560.yaml", "elbow d4 c3 + a3 s3 = 0", [&](VectorXd& q) { q(2) = puma_elbow; }, {}},
+      {"stanford_arm.yaml", "boom along z0, q2 = 0", [](VectorXd& q) { q(1) = 0; }, {}},
+      {"stanford_arm.yaml", "wrist q5 = 0", [](VectorXd& q) { q(4) = 0; }, {}},
+      {"ur5.yaml", "elbow q3 = 0", [](VectorXd& q) { q(2) = 0; }, {}},
+      {"ur5.yaml", "wrist q5 = 0", [](VectorXd& q) { q(4) = 0; }, {}},
+      {"abb_irb140.yaml", "elbow q3 = 90 deg", [](VectorXd& q) { q(2) = M_PI / 2; }, {}},
+      {"kuka_lwr4.yaml", "elbow stretched q4 = 0", [](VectorXd& q) { q(3) = 0; }, {}},
+      {"anthropomorphic_spherical_wrist.yaml",
+       "elbow c3 = 0",
+       [](VectorXd& q) { q(2) = M_PI / 2; },
+       {}},
+      {"anthropomorphic_spherical_wrist.yaml", "wrist s5 = 0", [](VectorXd& q) { q(4) = 0; }, {}},
+      {"anthropomorphic_3r.yaml", "elbow s3 = 0", [](VectorXd& q) { q(2) = 0; }, {0, 1, 2}},
+      {"adept_cobra600.yaml", "arm stretched q2 = 0", [](VectorXd& q) { q(1) = 0; }, {0, 1, 2, 5}},
+      {"scara.yaml", "arm folded q2 = pi", [](VectorXd& q) { q(1) = M_PI; }, {0, 1, 2, 5}},
+      {"cylindrical_rpp.yaml", "on the axis q3 = 0", [](VectorXd& q) { q(2) = 0; }, {0, 1, 2}},
+  };
+  for (const Family& fam : families) {
+    SCOPED_TRACE(std::string(fam.file) + ": " + fam.what);
+    const moro::Robot robot = load(fam.file);
+    for (VectorXd q : sample_configurations(robot, 5)) {
+      EXPECT_GT(inverse_condition(robot, q, fam.rows), kRegular) << "generic q " << q.transpose();
+      fam.impose(q);
+      EXPECT_LT(inverse_condition(robot, q, fam.rows), kSingular) << "q " << q.transpose();
+    }
   }
 }
 
