@@ -1,0 +1,98 @@
+// Singular configurations of a task Jacobian: check one configuration, or search the joint space
+// within the limits for the singular set and group it into families (docs/singularities.md).
+// A configuration is singular for a task when rank J_task(q) < rank_max, i.e. when sigma_r, the
+// r-th singular value (r = rank_max), is at or below the tolerance.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "moro/analysis.hpp"
+#include "moro/jacobian.hpp"
+#include "moro/robot.hpp"
+
+namespace moro {
+
+// What is analysed, and when a singular value counts as zero.
+struct SingularityOptions {
+  Task task = Task::full();
+  Target target = Target::tool();
+  // Absolute tolerance on the singular values; none: relative_tolerance * sigma_max at each q.
+  std::optional<double> tol;
+  // 1e-10: far above the round-off of a converged search point (~1e-15 sigma_max) and far below
+  // the sigma_r of a configuration 1e-9 rad away from a singularity.
+  double relative_tolerance = 1e-10;
+};
+
+// The check of one configuration (`moro-cli singularities ROBOT --q=Q`).
+struct SingularityCheck {
+  int rank = 0;
+  int rank_max = 0;
+  bool singular = false;
+  double tolerance = 0;             // absolute, as used at this q
+  std::optional<double> sigma_min;  // sigma_r, the r = rank_max-th singular value (none if r = 0)
+  Eigen::VectorXd singular_values;  // descending, min(m, n)
+  // m x (rank_max - rank): unit task-space directions the arm cannot move in (rows = task rows),
+  // the left singular vectors beyond the rank minus those the task can never reach.
+  Eigen::MatrixXd lost_directions;
+  // n x (n - rank): orthonormal joint rates that move nothing (the task Jacobian's null space).
+  Eigen::MatrixXd null_motions;
+};
+
+// rank_max: as estimate_rank_max gives it for opts.task and opts.target.
+SingularityCheck check_singularity(const Robot& robot, const Eigen::VectorXd& q,
+                                   const SingularityOptions& opts, int rank_max);
+
+// A geometric fact that holds at a family's example but not at nearby regular configurations,
+// e.g. "axes 4 and 6 collinear" (axis i: the line of joint i, z_{i-1} through o_{i-1}).
+using GeometricFact = std::string;
+
+// A connected kind of singularity: the set where the rank is `rank` and the condition involves
+// exactly the joints `depends_on`.
+struct SingularFamily {
+  int rank = 0;
+  std::vector<int> depends_on;      // 1-based joints whose values decide the singularity
+  std::vector<int> independent_of;  // 1-based joints free within their limits
+  // depends_on.size() == 1: every value of that joint within its range (sorted, to 1e-9).
+  std::vector<double> values;
+  // depends_on.size() == 2: sampled curve or isolated points of (q_j, q_k), j < k, sorted.
+  std::vector<Eigen::Vector2d> curve;
+  std::vector<Eigen::Vector2d> points;
+  std::vector<Eigen::VectorXd> examples;  // up to five, each singular in check_singularity
+  Eigen::MatrixXd lost_directions;        // at examples[0], as in SingularityCheck
+  std::vector<GeometricFact> geometry;    // at examples[0]
+  int hits = 0;                           // search starts that converged onto this family
+  std::vector<int> meets;                 // for intersections: indices of the families that meet
+};
+
+struct SearchOptions {
+  SingularityOptions singularity;
+  int samples = 200;  // seeded starts
+  std::uint64_t seed = 1;
+  // Called with the fraction done (0..1), from the calling thread.
+  std::function<void(double)> progress;
+};
+
+struct SearchResult {
+  int rank_max = 0;
+  std::vector<Limits> ranges;  // the range searched per joint (limits, or the assumed range)
+  std::vector<bool> assumed;   // range[i] not from the file's limits
+  int converged = 0;           // starts that reached the singular set
+  std::vector<SingularFamily> families;       // stable order: rank desc, then depends_on
+  std::vector<SingularFamily> intersections;  // where families meet and the rank drops further
+};
+
+// Explores the joint space within the ranges from `samples` seeded starts, converges each onto
+// the singular set (Gauss-Newton on the vanishing singular values), and groups what it finds.
+// Deterministic for a given seed.
+SearchResult search_singularities(const Robot& robot, const SearchOptions& opts);
+
+// "q5 = 0", "q2 ∈ {0, π}", "(q2, q3) ∈ {(0, 0), (π, π)}", "condition on q2, q3" (radians, or
+// degrees for revolute joints when `degrees`).
+std::string describe(const Robot& robot, const SingularFamily& family, bool degrees);
+
+}  // namespace moro

@@ -1,0 +1,83 @@
+// Internals shared by the singularity check and search: the singular-value evaluator, the
+// Gauss-Newton projection onto the singular set, lost directions and geometric facts.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "moro/kinematics.hpp"
+#include "moro/singularities.hpp"
+
+namespace moro::detail {
+
+// Evaluates the task Jacobian and its singular values at configurations of one robot.
+class Evaluator {
+ public:
+  Evaluator(const Robot& robot, const SingularityOptions& opts, int rank_max);
+
+  const Robot& robot() const { return robot_; }
+  int m() const { return opts_.task.size(); }
+  int n() const { return robot_.dof(); }
+  int rank_max() const { return rank_max_; }
+  const SingularityOptions& options() const { return opts_; }
+
+  // Jt (m x n) at q.
+  const Eigen::MatrixXd& task_J(const Eigen::VectorXd& q);
+  // Singular values at q, descending (min(m, n)).
+  const Eigen::VectorXd& sigmas(const Eigen::VectorXd& q);
+  // The absolute tolerance for these singular values: --tol, else relative * sigma_max.
+  double tolerance(const Eigen::VectorXd& sv) const;
+  // Rank as the contract counts it (sigma > tolerance, capped at rank_max).
+  int rank(const Eigen::VectorXd& sv) const;
+  int rank_at(const Eigen::VectorXd& q) { return rank(sigmas(q)); }
+  // sigma_{k+1} / tolerance at q: <= 1 means rank <= k (k < min(m, n)); large means rank > k.
+  double level(const Eigen::VectorXd& q, int k);
+
+  // The range searched for joint j (1-based) and whether it wraps around (a revolute joint
+  // without limits: (-pi, pi]).
+  Limits range(int j) const { return ranges_[static_cast<size_t>(j - 1)]; }
+  bool wraps(int j) const { return wraps_[static_cast<size_t>(j - 1)]; }
+  // Wraps or clamps q_j into its range.
+  double normalise(int j, double x) const;
+
+  // Gauss-Newton on the entries of U2^T Jt V2 (U2, V2: singular vectors beyond index k), which
+  // vanish exactly when rank <= k, moving only the joints with free[j-1]. Returns the final
+  // sigma_{k+1} relative to sigma_max (q is updated to the best point reached).
+  double project(Eigen::VectorXd& q, int k, const std::vector<bool>& free, int max_iter = 60);
+
+ private:
+  const Robot& robot_;
+  SingularityOptions opts_;
+  int rank_max_;
+  std::vector<Limits> ranges_;
+  std::vector<bool> wraps_;
+  Frames frames_;
+  Jacobian J_;
+  Eigen::MatrixXd Jt_, Jp_, Jm_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_values_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_vectors_;
+};
+
+// Uniform double in [0, 1) from the generator, identical across standard libraries.
+inline double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+// Unit task-space directions lost at q (m x (rank_max - rank)); see SingularityCheck.
+Eigen::MatrixXd lost_directions_at(Evaluator& ev, const Eigen::VectorXd& q, std::uint64_t seed);
+
+// Geometric facts that hold at q but not at a nearby regular configuration.
+std::vector<std::string> geometric_facts(Evaluator& ev, const Eigen::VectorXd& q,
+                                         std::uint64_t seed);
+
+// Every value x of joint j in its range with rank <= k at q (q_j replaced by x), sorted.
+std::vector<double> solve_joint(Evaluator& ev, Eigen::VectorXd q, int j, int k, int scan = 256);
+
+// A solved value of joint j tidied: revolute multiples of pi/2 (prismatic: 0) within 1e-10
+// snap to their exact value; -pi becomes pi on a wrapping joint.
+double snap_value(const Evaluator& ev, int j, double x);
+
+}  // namespace moro::detail
