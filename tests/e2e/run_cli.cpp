@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pty.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,7 +31,8 @@ std::vector<std::string>& temp_files() {
 }
 }  // namespace
 
-CliResult run_cli(const std::vector<std::string>& args, const std::string& input, double timeout_s) {
+CliResult run_cli(const std::vector<std::string>& args, const std::string& input,
+                  double timeout_s) {
   int in_pipe[2], out_pipe[2], err_pipe[2];
   if (pipe(in_pipe) || pipe(out_pipe) || pipe(err_pipe)) throw std::runtime_error("pipe failed");
   const pid_t pid = fork();
@@ -62,8 +64,7 @@ CliResult run_cli(const std::vector<std::string>& args, const std::string& input
     close(in_fd);
     in_fd = -1;
   }
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   int open_outputs = 2;
   bool out_open = true, err_open = true;
   char buf[65536];
@@ -111,7 +112,84 @@ CliResult run_cli(const std::vector<std::string>& args, const std::string& input
   return r;
 }
 
-std::string robot(const std::string& file) { return std::string(MORO_SOURCE_DIR) + "/robots/" + file; }
+CliResult run_cli_tty(const std::vector<std::string>& args, double timeout_s) {
+  int master = -1, slave = -1;
+  if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0)
+    throw std::runtime_error("openpty failed");
+  int out_pipe[2], err_pipe[2];
+  if (pipe(out_pipe) || pipe(err_pipe)) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    dup2(slave, 0);
+    dup2(out_pipe[1], 1);
+    dup2(err_pipe[1], 2);
+    for (int fd : {master, slave, out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) close(fd);
+    std::vector<char*> argv;
+    std::string exe = MORO_CLI;
+    argv.push_back(exe.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  close(slave);
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  CliResult r;
+  // Nothing is ever typed: a tool that waits for the terminal is killed at the deadline.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  bool out_open = true, err_open = true;
+  char buf[4096];
+  while (out_open || err_open) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      kill(pid, SIGKILL);
+      break;
+    }
+    pollfd fds[2] = {{out_open ? out_pipe[0] : -1, POLLIN, 0},
+                     {err_open ? err_pipe[0] : -1, POLLIN, 0}};
+    if (poll(fds, 2, static_cast<int>(left.count())) < 0) break;
+    for (int i = 0; i < 2; ++i) {
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const ssize_t n = read(fds[i].fd, buf, sizeof buf);
+      if (n > 0)
+        (i == 0 ? r.out : r.err).append(buf, static_cast<size_t>(n));
+      else
+        (i == 0 ? out_open : err_open) = false;
+    }
+  }
+  close(out_pipe[0]);
+  close(err_pipe[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  close(master);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::string error_problems(const CliResult& r, int code, const std::vector<std::string>& mentions,
+                           const std::string& expected_out) {
+  std::ostringstream why;
+  if (r.exit_code != code) why << "exit " << r.exit_code << ", expected " << code << "; ";
+  if (r.out != expected_out)
+    why << "stdout is '" << r.out.substr(0, 300) << "', expected '" << expected_out.substr(0, 300)
+        << "'; ";
+  const std::string prefix = "moro-cli: error: ";
+  if (r.err.rfind(prefix, 0) != 0) why << "stderr does not start with '" << prefix << "'; ";
+  if (r.err.empty() || r.err.back() != '\n' || r.err.find('\n') != r.err.size() - 1)
+    why << "stderr is not exactly one line; ";
+  for (const auto& m : mentions)
+    if (r.err.find(m) == std::string::npos) why << "stderr does not mention '" << m << "'; ";
+  const std::string problems = why.str();
+  return problems.empty() ? "" : problems + "stderr: " + r.err.substr(0, 500);
+}
+
+std::string robot(const std::string& file) {
+  return std::string(MORO_SOURCE_DIR) + "/robots/" + file;
+}
 
 std::string temp_file(const std::string& content, const std::string& suffix) {
   std::string path = "/tmp/moro-test-XXXXXX" + suffix;

@@ -16,6 +16,16 @@ struct CliResult {
 CliResult run_cli(const std::vector<std::string>& args, const std::string& input = "",
                   double timeout_s = 60);
 
+// Runs MORO_CLI with a pseudo-terminal as stdin (stdout and stderr captured as pipes), as when
+// a user types the command without --q and without piping anything in.
+CliResult run_cli_tty(const std::vector<std::string>& args, double timeout_s = 10);
+
+// What is wrong with `r` as the contract's error outcome: exit `code`, stdout equal to
+// `expected_out` (empty, or the complete records before a bad stdin line), and stderr exactly one
+// line starting "moro-cli: error: " that contains every one of `mentions`. Empty when all hold.
+std::string error_problems(const CliResult& r, int code, const std::vector<std::string>& mentions,
+                           const std::string& expected_out = "");
+
 // Absolute path of a file under the source tree's robots/ folder.
 std::string robot(const std::string& file);
 
