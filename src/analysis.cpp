@@ -21,41 +21,46 @@ Task parse_task(const std::string& text) {
   if (text == "full") return Task::full();
   if (text == "position") return {{0, 1, 2}};
   if (text == "orientation") return {{3, 4, 5}};
+  const std::string expected =
+      "expected full, position, orientation or a comma list of vx,vy,vz,wx,wy,wz, got '";
   Task t;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    const size_t b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    item = b == std::string::npos ? "" : item.substr(b, e - b + 1);
     const auto* it = std::find_if(std::begin(kRowNames), std::end(kRowNames),
                                   [&](const char* n) { return item == n; });
-    if (it == std::end(kRowNames))
-      throw std::invalid_argument(
-          "expected full, position, orientation or a comma list of vx,vy,vz,wx,wy,wz, got '" +
-          text + "'");
+    if (it == std::end(kRowNames)) throw std::invalid_argument(expected + text + "'");
     const int row = static_cast<int>(it - std::begin(kRowNames));
     if (std::find(t.rows.begin(), t.rows.end(), row) != t.rows.end())
       throw std::invalid_argument("expected each task row at most once, got '" + item +
                                   "' twice in '" + text + "'");
     t.rows.push_back(row);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
-  if (t.rows.empty() || text.back() == ',')
-    throw std::invalid_argument("expected at least one task row, got '" + text + "'");
   return t;
 }
 
 Eigen::MatrixXd task_jacobian(const Jacobian& J, const Task& task) {
-  Eigen::MatrixXd Jt(task.size(), J.cols());
-  for (int r = 0; r < task.size(); ++r) Jt.row(r) = J.row(task.rows[static_cast<size_t>(r)]);
+  Eigen::MatrixXd Jt;
+  task_jacobian(J, task, Jt);
   return Jt;
 }
 
-RankInfo analyse_rank(const Eigen::VectorXd& sv, int m, int n, std::optional<double> tol,
-                      int rank_max) {
-  RankInfo info;
+void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt) {
+  Jt.resize(task.size(), J.cols());
+  for (int r = 0; r < task.size(); ++r) Jt.row(r) = J.row(task.rows[static_cast<size_t>(r)]);
+}
+
+void analyse_rank(const Eigen::VectorXd& sv, int m, int n, std::optional<double> tol, int rank_max,
+                  RankInfo& info) {
   info.singular_values = sv;
   const double smax = sv.size() ? sv(0) : 0.0;
   info.tolerance_given = tol.has_value();
-  info.tolerance =
-      tol ? *tol : std::max(m, n) * std::numeric_limits<double>::epsilon() * smax;
+  info.tolerance = tol ? *tol : std::max(m, n) * std::numeric_limits<double>::epsilon() * smax;
   int r = 0;
   for (Eigen::Index i = 0; i < sv.size(); ++i)
     if (sv(i) > info.tolerance) ++r;
@@ -64,12 +69,21 @@ RankInfo analyse_rank(const Eigen::VectorXd& sv, int m, int n, std::optional<dou
   info.singular = info.rank < rank_max;
   const int k = std::min(m, n);
   info.full_rank = info.rank == k;
+  info.condition.reset();
   if (info.full_rank && k > 0 && sv(k - 1) > 0) info.condition = smax / sv(k - 1);
+  // sqrt(det(J J^T)) is the product of the m singular values (all of them when m <= n).
+  info.manipulability = 0;
   if (m <= n && info.rank == m) {
     double prod = 1;
     for (int i = 0; i < m; ++i) prod *= sv(i);
     info.manipulability = prod;
   }
+}
+
+RankInfo analyse_rank(const Eigen::VectorXd& sv, int m, int n, std::optional<double> tol,
+                      int rank_max) {
+  RankInfo info;
+  analyse_rank(sv, m, n, tol, rank_max, info);
   return info;
 }
 
@@ -77,6 +91,27 @@ RankInfo analyse_rank(const Eigen::MatrixXd& Jt, std::optional<double> tol, int 
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jt);
   return analyse_rank(svd.singularValues(), static_cast<int>(Jt.rows()),
                       static_cast<int>(Jt.cols()), tol, rank_max);
+}
+
+RankAnalyser::RankAnalyser(int m, int n) : svd_(m, n) {
+  info_.singular_values.resize(std::min(m, n));
+}
+
+const RankInfo& RankAnalyser::analyse(const Eigen::MatrixXd& Jt, std::optional<double> tol,
+                                      int rank_max) {
+  svd_.compute(Jt);
+  analyse_rank(svd_.singularValues(), static_cast<int>(Jt.rows()), static_cast<int>(Jt.cols()), tol,
+               rank_max, info_);
+  return info_;
+}
+
+Eigen::MatrixXd lost_directions(const Eigen::MatrixXd& Jt, int rank) {
+  const Eigen::Index m = Jt.rows();
+  if (rank >= m) return Eigen::MatrixXd(m, 0);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jt, Eigen::ComputeFullU);
+  Eigen::MatrixXd U = svd.matrixU().rightCols(m - rank);
+  fix_signs(U);
+  return U;
 }
 
 Limits sampling_range(const Robot& robot, int i) {
@@ -102,8 +137,10 @@ Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng) {
 
 std::string RankMax::method() const {
   std::ostringstream os;
-  os << "max rank over " << samples << " seeded configurations within the joint limits (seed "
-     << seed << ", sigma > " << relative_tolerance << " * sigma_max)";
+  os << "sampled: largest rank at " << evaluated << " seeded random configurations within the "
+     << "joint limits (seed " << seed << ", at most " << samples << ", stopping at min(m,n)); "
+     << "sigma counts above " << relative_tolerance
+     << " * max(sigma_max, largest column norm of J)";
   return os.str();
 }
 
@@ -112,21 +149,30 @@ RankMax estimate_rank_max(const Robot& robot, const Task& task, const Target& ta
   RankMax out;
   out.samples = samples;
   out.seed = seed;
-  // Generic sigmas of real arms sit far above 1e-10 sigma_max; round-off sits near 1e-16.
+  // Generic sigmas of real arms sit far above 1e-10 sigma_max; round-off of a true zero (a row
+  // or a combination of rows that vanishes in exact arithmetic) sits near 1e-16 sigma_max.
   out.relative_tolerance = 1e-10;
   std::mt19937_64 rng(seed);
   Frames frames(robot.dof());
   Jacobian J(6, robot.dof());
+  Eigen::MatrixXd Jt;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(task.size(), robot.dof());
   const int cap = std::min(task.size(), robot.dof());
   for (int s = 0; s < samples && out.rank_max < cap; ++s) {
     forward(robot, random_configuration(robot, rng), frames);
     jacobian(robot, frames, target, J);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(task_jacobian(J, task));
+    task_jacobian(J, task, Jt);
+    svd.compute(Jt);
     const Eigen::VectorXd& sv = svd.singularValues();
+    // The scale includes the rows the task leaves out: a task made only of rows that vanish in
+    // exact arithmetic (wz of an arm whose axes are all horizontal) has a sigma_max that is
+    // itself round-off, and must not count relative to itself.
+    const double scale = std::max(sv.size() ? sv(0) : 0.0, J.colwise().norm().maxCoeff());
     int r = 0;
     for (Eigen::Index i = 0; i < sv.size(); ++i)
-      if (sv(i) > out.relative_tolerance * sv(0)) ++r;
+      if (sv(i) > out.relative_tolerance * scale) ++r;
     out.rank_max = std::max(out.rank_max, r);
+    out.evaluated = s + 1;
   }
   return out;
 }
@@ -142,13 +188,25 @@ void fix_signs(Eigen::MatrixXd& vectors) {
 
 NullSpace null_space(const Eigen::MatrixXd& Jt, int rank) {
   const Eigen::Index n = Jt.cols();
+  if (rank < 0 || rank > std::min(Jt.rows(), n))
+    throw std::invalid_argument("expected a rank in 0..min(m, n), got " + std::to_string(rank));
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jt, Eigen::ComputeFullV);
   NullSpace ns;
   ns.rank = rank;
   ns.basis = svd.matrixV().rightCols(n - rank);
   fix_signs(ns.basis);
-  ns.residual = ns.basis.cols() ? (Jt * ns.basis).colwise().norm().maxCoeff() : 0.0;
+  if (ns.basis.cols() > 0 && Jt.rows() > 0) {
+    const Eigen::MatrixXd JN = Jt * ns.basis;
+    ns.residual = Eigen::JacobiSVD<Eigen::MatrixXd>(JN).singularValues()(0);
+  }
   return ns;
+}
+
+Eigen::VectorXd project_onto_null_space(const NullSpace& ns, const Eigen::VectorXd& qd) {
+  if (qd.size() != ns.basis.rows())
+    throw std::invalid_argument("expected " + std::to_string(ns.basis.rows()) +
+                                " joint rates, got " + std::to_string(qd.size()));
+  return ns.basis * (ns.basis.transpose() * qd);
 }
 
 }  // namespace moro

@@ -1,7 +1,10 @@
-// Task Jacobians and their numerical analysis: rank, singular values, null space.
+// Task Jacobians and their numerical analysis: rank, singular values, null space
+// (docs/analysis.md). A task Jacobian is m x n: m selected rows of the 6 x n geometric Jacobian
+// (vx,vy,vz in length/s per joint rate, wx,wy,wz in rad/s per joint rate), n joints.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 #include <cstdint>
 #include <optional>
 #include <random>
@@ -21,13 +24,15 @@ struct Task {
   std::vector<std::string> names() const;
 };
 
-// Parses `full`, `position`, `orientation` or a comma list of vx,vy,vz,wx,wy,wz (no repeats).
-// Throws std::invalid_argument "expected ..., got '...'".
+// Parses `full`, `position`, `orientation` or a comma list of vx,vy,vz,wx,wy,wz (no repeats,
+// blanks around names allowed). Throws std::invalid_argument "expected ..., got '...'".
 Task parse_task(const std::string& text);
 extern const char* const kRowNames[6];
 
 // The m x n task Jacobian: the rows of J that the task selects, in task order.
 Eigen::MatrixXd task_jacobian(const Jacobian& J, const Task& task);
+// As above into Jt (no allocation once Jt has the right size).
+void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt);
 
 // Singular values and rank of a task Jacobian, as the contract defines them.
 struct RankInfo {
@@ -43,10 +48,31 @@ struct RankInfo {
 };
 
 // Rank analysis of the m x n task Jacobian Jt. tol: absolute tolerance, or none for the default.
+// The counted rank is capped at rank_max: sigmas beyond it are round-off of true zeros.
 RankInfo analyse_rank(const Eigen::MatrixXd& Jt, std::optional<double> tol, int rank_max);
 // As above, from singular values already computed (descending).
 RankInfo analyse_rank(const Eigen::VectorXd& singular_values, int m, int n,
                       std::optional<double> tol, int rank_max);
+// As above into `out`, reusing its storage (no allocation once sizes match).
+void analyse_rank(const Eigen::VectorXd& singular_values, int m, int n, std::optional<double> tol,
+                  int rank_max, RankInfo& out);
+
+// The rank analysis of many m x n task Jacobians with one preallocated SVD (no allocation per
+// call): the fast path of `moro-cli rank` over streams of configurations.
+class RankAnalyser {
+ public:
+  RankAnalyser(int m, int n);
+  // Jt must be m x n. The reference stays valid until the next call.
+  const RankInfo& analyse(const Eigen::MatrixXd& Jt, std::optional<double> tol, int rank_max);
+
+ private:
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  RankInfo info_;
+};
+
+// Task-space directions the arm cannot move in at this configuration: the m - rank left
+// singular vectors of Jt beyond `rank` (m x (m - rank), orthonormal, signs as fix_signs).
+Eigen::MatrixXd lost_directions(const Eigen::MatrixXd& Jt, int rank);
 
 // The range joint i (1-based) is sampled from: its limits, else (-pi, pi] for revolute joints
 // and [-L, L] for prismatic ones, L = max(1, sum of |a| + |d| over the table).
@@ -57,13 +83,16 @@ Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng);
 // How rank_max was obtained, for the output.
 struct RankMax {
   int rank_max = 0;
-  int samples = 0;
+  int samples = 0;    // configurations asked for
+  int evaluated = 0;  // configurations evaluated (stops early once rank_max = min(m, n))
   std::uint64_t seed = 0;
   double relative_tolerance = 0;
   std::string method() const;
 };
 // The largest rank of the task Jacobian of `target` over seeded generic configurations within the
-// limits (deterministic). Sigmas below relative_tolerance*sigma_max are round-off, not rank.
+// limits (deterministic). Sigmas at or below relative_tolerance (1e-10) times the Jacobian's scale
+// (sigma_max, or the largest column norm of the whole 6 x n Jacobian if larger) are round-off of
+// true zeros (e.g. cos(pi/2) in a base rotation), not rank.
 RankMax estimate_rank_max(const Robot& robot, const Task& task, const Target& target,
                           int samples = 64, std::uint64_t seed = 0x5eed);
 
@@ -72,10 +101,13 @@ RankMax estimate_rank_max(const Robot& robot, const Task& task, const Target& ta
 struct NullSpace {
   Eigen::MatrixXd basis;  // n x dimension
   int rank = 0;
-  double residual = 0;    // max column norm of Jt * basis
+  double residual = 0;  // ||Jt * basis||_2 (spectral norm; 0 for an empty basis)
 };
 // rank: the rank to use (from analyse_rank); the basis spans the right singular vectors beyond it.
 NullSpace null_space(const Eigen::MatrixXd& Jt, int rank);
+// The null-space component of a joint velocity: (I - Jt^+ Jt) qd = N N^T qd, with Jt^+ the
+// pseudo-inverse thresholded at the same rank. qd: n joint rates.
+Eigen::VectorXd project_onto_null_space(const NullSpace& ns, const Eigen::VectorXd& qd);
 
 // Gives each column its largest-magnitude entry positive (first such entry on ties).
 void fix_signs(Eigen::MatrixXd& vectors);

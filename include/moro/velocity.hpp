@@ -1,0 +1,49 @@
+// Velocity kinematics of a task: the task velocity J qd of a joint velocity, and joint
+// velocities for a desired task velocity (thresholded pseudo-inverse or damped least squares).
+// Task Jacobians are m x n as in analysis.hpp; velocities are in world axes (length/s, rad/s).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+namespace moro {
+
+// The task velocity Jt * qd: m values, in task row order. qd: n joint rates.
+// Throws std::invalid_argument "expected n joint rates, got k".
+Eigen::VectorXd task_velocity(const Eigen::MatrixXd& Jt, const Eigen::VectorXd& qd);
+
+// Bounds lo <= qd <= hi of the joint rates (n each, lo <= hi).
+struct RateLimits {
+  Eigen::VectorXd lo, hi;
+};
+
+struct VelocityIkOptions {
+  // Damped least squares with this lambda > 0 (gains sigma/(sigma^2 + lambda^2) for every
+  // sigma); none: pseudo-inverse keeping the sigmas that count towards the rank.
+  std::optional<double> damping;
+  // Singular-value threshold of the pseudo-inverse (the rank tolerance); none: the default
+  // max(m,n)*eps*sigma_max of analyse_rank.
+  std::optional<double> sv_tol;
+  int rank_max = -1;                 // caps the rank as in analyse_rank; < 0: min(m, n)
+  std::optional<RateLimits> limits;  // applied by clipping, after the solve
+  double residual_tol = 1e-9;        // within_tol: ||Jt qd - v||_2 <= residual_tol
+};
+
+struct VelocityIk {
+  Eigen::VectorXd qd;        // n joint rates
+  Eigen::VectorXd achieved;  // Jt * qd, m values
+  double residual = 0;       // ||achieved - v||_2
+  bool within_tol = false;   // residual <= residual_tol
+  int rank = 0;              // rank of Jt (as analyse_rank counts it)
+  double tolerance = 0;      // the singular-value threshold used for the rank
+  std::vector<int> clipped;  // joints (1-based) whose rate was clipped to a limit
+};
+
+// Joint velocity for the desired task velocity v (m values). Without damping and limits it is
+// the minimum-norm least-squares solution Jt^+ v. Throws std::invalid_argument on size mismatch,
+// damping <= 0 or limits with lo > hi.
+VelocityIk velocity_ik(const Eigen::MatrixXd& Jt, const Eigen::VectorXd& v,
+                       const VelocityIkOptions& options);
+
+}  // namespace moro

@@ -1,0 +1,78 @@
+#include "task_options.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "common.hpp"
+#include "errors.hpp"
+#include "moro/robot_file.hpp"
+
+namespace moro::cli {
+
+void add_task_option(CLI::App* sub, TaskOptions& t) {
+  sub->add_option("--task", t.task,
+                  "Jacobian rows: full (vx,vy,vz,wx,wy,wz), position, orientation, or a comma "
+                  "list of row names in the order wanted (e.g. vx,vy for a planar arm)")
+      ->capture_default_str();
+}
+
+void add_tol_option(CLI::App* sub, TaskOptions& t) {
+  sub->add_option("--tol", t.tol,
+                  "singular values above TOL count towards the rank (absolute; default "
+                  "max(m,n)*eps*sigma_max)");
+}
+
+Task resolve_task(const TaskOptions& t) {
+  try {
+    return parse_task(t.task);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--task: ") + e.what());
+  }
+}
+
+std::optional<double> resolve_tolerance(const std::string& text, const std::string& option) {
+  if (text.empty()) return std::nullopt;
+  double v;
+  try {
+    v = evaluate_expression(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(option + ": " + e.what());
+  }
+  if (!std::isfinite(v) || v < 0)
+    throw UsageError(option + ": expected a finite number >= 0, got '" + text + "'");
+  return v;
+}
+
+Eigen::VectorXd parse_vector_option(const std::string& text, const std::string& option, int size,
+                                    const std::string& what) {
+  const std::vector<double> values = parse_number_list(text, option);
+  if (static_cast<int>(values.size()) != size)
+    throw UsageError(option + ": expected " + std::to_string(size) + " " + what + ", got " +
+                     std::to_string(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw UsageError(option + ": expected finite numbers, got a non-finite value at position " +
+                       std::to_string(i + 1));
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), size);
+}
+
+const char* tolerance_source(const RankInfo& info) {
+  return info.tolerance_given ? "given" : "default: max(m,n)*eps*sigma_max";
+}
+
+std::string small_number(double v, int precision) {
+  std::string s;
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  append_number(s, v, precision > 0 ? precision : 6);
+  return s;
+}
+
+void write_target(JsonWriter& w, const Target& t) {
+  if (t.is_tool) {
+    w.key("target").value("tool");
+    return;
+  }
+  w.key("target").value("point").key("link").value(t.link).key("point").vector(t.point);
+}
+
+}  // namespace moro::cli

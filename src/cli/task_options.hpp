@@ -1,0 +1,46 @@
+// --task and --tol, shared by the analysis commands (rank, nullspace, velocity, velocity-ik,
+// singularities), and small output pieces they have in common.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "json_writer.hpp"
+#include "moro/analysis.hpp"
+#include "moro/jacobian.hpp"
+
+namespace moro::cli {
+
+struct TaskOptions {
+  std::string task = "full";
+  std::string tol;  // empty: the default max(m,n)*eps*sigma_max
+};
+
+// Adds --task (and, with_tol, --tol as the singular-value tolerance) to a subcommand.
+void add_task_option(CLI::App* sub, TaskOptions& t);
+void add_tol_option(CLI::App* sub, TaskOptions& t);
+
+// The task --task names. Throws UsageError "--task: expected ..., got '...'".
+Task resolve_task(const TaskOptions& t);
+// The tolerance --tol gives (a finite number >= 0, expressions allowed), none when not given.
+// Throws UsageError naming `option`.
+std::optional<double> resolve_tolerance(const std::string& text, const std::string& option);
+
+// A comma list of exactly `size` finite numbers (expressions allowed) for `option`, e.g. --qd.
+// Throws UsageError "--qd: expected 6 joint rates, got 5".
+Eigen::VectorXd parse_vector_option(const std::string& text, const std::string& option, int size,
+                                    const std::string& what);
+
+// "given" or "default: max(m,n)*eps*sigma_max", the JSON tolerance_source.
+const char* tolerance_source(const RankInfo& info);
+
+// A number for a table that keeps tiny values (tolerances, residuals) instead of showing 0:
+// `precision` significant digits (default 6).
+std::string small_number(double v, int precision);
+
+// JSON fields naming the target: "target": "tool", or "target": "point", "link", "point".
+void write_target(JsonWriter& w, const Target& t);
+
+}  // namespace moro::cli
