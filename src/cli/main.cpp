@@ -10,10 +10,30 @@
 #include "moro/robot_file.hpp"
 
 namespace {
+// One line on stderr, whatever the message holds (control characters from a bad input line
+// become '?', and a runaway message is cut).
 int fail(int code, const std::string& message) {
+  std::string line = message.size() > 1000 ? message.substr(0, 1000) + "..." : message;
+  for (char& ch : line)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ch == '\n' || ch == '\t' ? ' ' : '?';
   std::fflush(stdout);
-  std::fprintf(stderr, "moro-cli: error: %s\n", message.c_str());
+  std::fprintf(stderr, "moro-cli: error: %s\n", line.c_str());
   return code;
+}
+
+// "unknown subcommand 'X'; expected one of ..." when the first argument names no subcommand.
+std::string subcommand_problem(int argc, char** argv, const moro::cli::Registry& registry) {
+  std::string names;
+  for (const auto& c : registry) names += (names.empty() ? "" : ", ") + c.app->get_name();
+  if (argc < 2) return "expected a subcommand (" + names + "), got none";
+  const std::string first = argv[1];
+  if (first == "-h" || first == "--help" || first == "--version") return "";
+  if (!first.empty() && first[0] == '-')
+    return "unknown option '" + first + "' before the subcommand; expected a subcommand first (" +
+           names + ")";
+  for (const auto& c : registry)
+    if (c.app->check_name(first)) return "";
+  return "unknown subcommand '" + first + "'; expected one of " + names;
 }
 }  // namespace
 
@@ -22,7 +42,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "moro-cli: differential kinematics of serial manipulators from classic DH tables.\n"
       "Forward kinematics, geometric and point Jacobians, rank, null space and singularities,\n"
-      "for one configuration (--q) or a stream of them on stdin (one per line)."};
+      "for one configuration (--q) or a stream of them on stdin (one per line).",
+      "moro-cli"};
   app.set_version_flag("--version", MORO_VERSION);
   app.require_subcommand(1, 1);
   app.footer(
@@ -42,6 +63,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    const std::string problem = subcommand_problem(argc, argv, registry);
+    if (!problem.empty()) return fail(2, problem + " (see 'moro-cli --help')");
     std::string hint;
     for (const Command& c : registry)
       if (c.app->parsed()) hint = " (see 'moro-cli " + c.app->get_name() + " --help')";
