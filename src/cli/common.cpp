@@ -18,7 +18,7 @@ namespace moro::cli {
 
 namespace {
 // Validators whose messages read "--option: expected ..., got '...'" (CLI11 adds the name).
-CLI::Validator integer_in(int lo, int hi, const std::string& what) {
+CLI::Validator integer_in(int lo, int hi, const std::string& what, const std::string& name) {
   return CLI::Validator(
       [=](std::string& s) -> std::string {
         int v = 0;
@@ -27,7 +27,7 @@ CLI::Validator integer_in(int lo, int hi, const std::string& what) {
           return "expected " + what + ", got '" + s.substr(0, 40) + "'";
         return "";
       },
-      "INT");
+      name);
 }
 }  // namespace
 
@@ -51,7 +51,7 @@ void add_common_options(CLI::App* sub, CommonOptions& o, bool with_q) {
   sub->add_option(
          "--precision", o.precision,
          "significant digits of printed numbers, 1..17 (default: JSON round-trip, tables 6)")
-      ->check(integer_in(1, 17, "an integer from 1 to 17"));
+      ->check(integer_in(1, 17, "an integer from 1 to 17", "1..17"));
 }
 
 Robot load(const CommonOptions& o) {
@@ -222,7 +222,7 @@ class LineReader {
       const ssize_t got = ::read(fd_, buf_.data() + end_, buf_.size() - end_);
       if (got < 0) {
         if (errno == EINTR) continue;
-        throw ConfigError("stdin: read error: " + std::string(std::strerror(errno)));
+        throw std::runtime_error("stdin: read error: " + std::string(std::strerror(errno)));
       }
       if (got == 0) eof_ = true;
       end_ += static_cast<size_t>(got);
@@ -296,7 +296,7 @@ void for_each_configuration(const CommonOptions& o, const Robot& robot, Output& 
       c.given = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
       run();
     }
-  } catch (const ConfigError&) {
+  } catch (...) {
     out.flush();  // the complete records before the bad line
     throw;
   }
@@ -328,7 +328,7 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 
 void add_target_options(CLI::App* sub, TargetOptions& t) {
   // The range 1..n is checked once the robot is loaded.
-  const CLI::Validator link = integer_in(-(1 << 30), 1 << 30, "a link number K (an integer)");
+  const CLI::Validator link = integer_in(-(1 << 30), 1 << 30, "a link number K (an integer)", "K");
   t.link_option =
       sub->add_option("--link", t.link, "link K (1..n) the point is fixed to")->check(link);
   auto* point = sub->add_option("--point", t.point, "the point's coordinates X,Y,Z in frame {K}");
