@@ -120,11 +120,17 @@ std::string format_value(const Robot& robot, int j, double x, bool degrees) {
     return buf;
   }
   if (robot.is_revolute(j)) {
-    const double k = std::round(x / (M_PI / 4));
-    if (std::abs(x - k * M_PI / 4) < 1e-12) {
-      static const char* const names[] = {"-π",  "-3π/4", "-π/2", "-π/4", "0",
-                                          "π/4", "π/2",   "3π/4", "π"};
-      if (std::abs(k) <= 4) return names[static_cast<int>(k) + 4];
+    // Multiples of pi/4 by name: k pi / 4 reduced, e.g. "-π/2", "3π/4", "2π".
+    const double kd = std::round(x / (M_PI / 4));
+    if (std::abs(x - kd * M_PI / 4) < 1e-12 && std::abs(kd) < 1000) {
+      long k = static_cast<long>(kd), den = 4;
+      while (den > 1 && k % 2 == 0) k /= 2, den /= 2;
+      if (k == 0) return "0";
+      std::string s = k < 0 ? "-" : "";
+      if (std::abs(k) != 1) s += std::to_string(std::abs(k));
+      s += "π";
+      if (den > 1) s += "/" + std::to_string(den);
+      return s;
     }
   }
   std::snprintf(buf, sizeof buf, "%.6g", x + 0.0);

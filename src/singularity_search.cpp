@@ -94,6 +94,17 @@ bool depends_on_joint(Evaluator& ev, Eigen::VectorXd q, int a, int k) {
   return false;
 }
 
+// Whether q is a point of the family (rank <= k, depending on exactly the joints D): singular,
+// still singular when any other joint moves alone, no longer when a joint of D moves alone.
+bool belongs(Evaluator& ev, const Eigen::VectorXd& q, const std::vector<int>& D, int k) {
+  if (ev.level(q, k) > 1) return false;
+  for (int i = 1; i <= ev.n(); ++i) {
+    const bool in_D = std::find(D.begin(), D.end(), i) != D.end();
+    if (depends_on_joint(ev, q, i, k) != in_D) return false;
+  }
+  return true;
+}
+
 // The (q_j, q_l) curve of a two-joint family, by a grid over each joint solving for the other;
 // or, when no grid value has a solution, the isolated points the projections reach.
 void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>& members) {
@@ -111,7 +122,7 @@ void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>&
       bool hit = false;
       for (double x : detail::solve_joint(ev, q, b, k, 128)) {
         q(b - 1) = x;
-        if (depends_on_joint(ev, q, a, k)) {
+        if (belongs(ev, q, f.depends_on, k)) {
           hit = true;
           curve.push_back(pass == 0 ? Eigen::Vector2d(q(a - 1), x) : Eigen::Vector2d(x, q(a - 1)));
         }
@@ -149,9 +160,7 @@ void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>&
     Eigen::VectorXd qt = q0;
     qt(j - 1) = p(0);
     qt(l - 1) = p(1);
-    if (!seen && ev.level(qt, k) <= 1 && depends_on_joint(ev, qt, j, k) &&
-        depends_on_joint(ev, qt, l, k))
-      pts.push_back(p);
+    if (!seen && belongs(ev, qt, f.depends_on, k)) pts.push_back(p);
   }
   sort_unique_points(pts);
   f.points = std::move(pts);
@@ -168,7 +177,13 @@ SingularFamily build_family(Evaluator& ev, const Key& key, const std::vector<Lan
     if (f.examples.size() < 5 && dependence_is_local(ev, p)) f.examples.push_back(p.q);
   if (f.examples.empty()) f.examples.push_back(members.front().q);
   if (f.depends_on.size() == 1) {
-    f.values = detail::solve_joint(ev, f.examples.front(), f.depends_on[0], f.rank);
+    // Roots of other families at this example's values of the other joints are not ours.
+    Eigen::VectorXd q = f.examples.front();
+    const int j = f.depends_on[0];
+    for (double x : detail::solve_joint(ev, q, j, f.rank)) {
+      q(j - 1) = x;
+      if (belongs(ev, q, f.depends_on, f.rank)) f.values.push_back(x);
+    }
   } else if (f.depends_on.size() == 2) {
     two_joint_set(ev, f, members);
   }
@@ -181,6 +196,52 @@ bool key_order(const Key& a, const Key& b) {
   if (a.first != b.first) return a.first > b.first;
   if (a.second.size() != b.second.size()) return a.second.size() < b.second.size();
   return a.second < b.second;
+}
+
+using Groups = std::map<Key, std::vector<Landing>, decltype(&key_order)>;
+
+// Where two families cross, sigma_r vanishes like a product of the distances to them: a landing
+// within ~1e-7 of both is singular to round-off and seems to depend on the joints of both. Such a
+// landing moves into a family of fewer joints when a projection moving only that family's joints
+// lands on it nearby.
+void absorb_near_crossings(Evaluator& ev, Groups& groups) {
+  std::vector<Key> keys;
+  for (const auto& g : groups) keys.push_back(g.first);
+  for (const Key& G : keys) {
+    if (G.second.size() < 2) continue;
+    std::vector<Landing> keep;
+    for (Landing& p : groups[G]) {
+      bool absorbed = false;
+      for (const Key& F : keys) {
+        if (absorbed || F.first != G.first || F.second.size() >= G.second.size() ||
+            !std::includes(G.second.begin(), G.second.end(), F.second.begin(), F.second.end()) ||
+            groups[F].empty())
+          continue;
+        std::vector<bool> free(static_cast<size_t>(ev.n()), false);
+        for (int j : F.second) free[static_cast<size_t>(j - 1)] = true;
+        // Step away from the crossing along the joints F does not involve, then let F's joints
+        // settle: a landing near F lands on F close to where it was.
+        Landing near = p;
+        for (int j : G.second)
+          if (!free[static_cast<size_t>(j - 1)])
+            near.q(j - 1) = ev.normalise(j, near.q(j - 1) + (near.q(j - 1) < 0 ? 0.1 : -0.1));
+        const Eigen::VectorXd start = near.q;
+        ev.project(near.q, F.first, free);
+        if ((near.q - start).cwiseAbs().maxCoeff() > 1e-3 ||
+            !belongs(ev, near.q, F.second, F.first))
+          continue;
+        near.rank = F.first;
+        near.depends_on = F.second;
+        near.independent_of = groups[F].front().independent_of;
+        groups[F].push_back(std::move(near));
+        absorbed = true;
+      }
+      if (!absorbed) keep.push_back(std::move(p));
+    }
+    groups[G] = std::move(keep);
+  }
+  for (auto it = groups.begin(); it != groups.end();)
+    it = it->second.empty() ? groups.erase(it) : std::next(it);
 }
 
 }  // namespace
@@ -198,8 +259,8 @@ SearchResult search_singularities(const Robot& robot, const SearchOptions& opts)
   if (k < 0) return out;
   const std::vector<bool> all(static_cast<size_t>(robot.dof()), true);
 
-  std::map<Key, std::vector<Landing>, decltype(&key_order)> groups(&key_order);
-  std::map<Key, std::vector<Landing>, decltype(&key_order)> lower(&key_order);
+  Groups groups(&key_order);
+  Groups lower(&key_order);
   std::map<Key, std::vector<Key>, decltype(&key_order)> lower_meets(&key_order);
   std::mt19937_64 starts(opts.seed);
   for (int s = 0; s < opts.samples; ++s) {
@@ -239,6 +300,7 @@ SearchResult search_singularities(const Robot& robot, const SearchOptions& opts)
         if (std::find(m.begin(), m.end(), nk) == m.end()) m.push_back(nk);
     }
   }
+  absorb_near_crossings(ev, groups);
   std::vector<Key> order;
   for (auto& [key, members] : groups) {
     out.families.push_back(build_family(ev, key, members, opts.seed));
