@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   add_nullspace(app, registry);
   add_velocity(app, registry);
   add_velocity_ik(app, registry);
+  add_singularities(app, registry);
 
   try {
     app.parse(argc, argv);

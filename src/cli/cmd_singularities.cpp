@@ -1,0 +1,310 @@
+// moro-cli singularities: check configurations for singularity (--q or stdin), or search the
+// joint space for the arm's singular families (--search). See docs/singularities.md.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "errors.hpp"
+#include "json_writer.hpp"
+#include "moro/analysis.hpp"
+#include "moro/singularities.hpp"
+#include "table.hpp"
+#include "task_options.hpp"
+
+namespace moro::cli {
+namespace {
+
+struct SingularityCliOptions {
+  CommonOptions common;
+  TargetOptions target;
+  TaskOptions task;
+  bool search = false;
+  int samples = 200;
+  std::uint64_t seed = 1;
+  bool fail_if_singular = false;
+  bool timing = false;
+};
+
+std::string joint_name(int j) {
+  return "q" + std::to_string(j);
+}
+
+std::string joints_text(const std::vector<int>& js) {
+  if (js.empty()) return "none";
+  std::string s;
+  for (size_t i = 0; i < js.size(); ++i) s += (i ? ", " : "") + joint_name(js[i]);
+  return s;
+}
+
+// Revolute joint values in degrees when --deg (configurations and solved values alike).
+double shown(const Robot& robot, bool deg, int j, double x) {
+  return deg && robot.is_revolute(j) ? x * 180.0 / M_PI : x;
+}
+Eigen::VectorXd shown(const Robot& robot, bool deg, const Eigen::VectorXd& q) {
+  Eigen::VectorXd out = q;
+  for (int j = 1; j <= robot.dof(); ++j) out(j - 1) = shown(robot, deg, j, q(j - 1));
+  return out;
+}
+
+SingularityOptions singularity_options(const Robot& robot, const SingularityCliOptions& o) {
+  SingularityOptions so;
+  so.task = resolve_task(o.task);
+  so.target = resolve_target(robot, o.target, false);
+  so.tol = resolve_tolerance(o.task.tol, "--tol");
+  return so;
+}
+
+void run_check(const SingularityCliOptions& o) {
+  const Robot robot = load(o.common);
+  const SingularityOptions so = singularity_options(robot, o);
+  const int rank_max = estimate_rank_max(robot, so.task, so.target).rank_max;
+  const bool json = o.common.fmt() == Format::Json;
+  const int p = o.common.precision;
+  const std::vector<std::string> rows = so.task.names();
+  Output out;
+  JsonWriter w(out.buffer(), p);
+  long singular = 0, total = 0;
+  for_each_configuration(o.common, robot, out, [&](const Configuration& c) {
+    const SingularityCheck r = check_singularity(robot, c.q, so, rank_max);
+    ++total;
+    if (r.singular) ++singular;
+    if (json) {
+      w.begin_object().key("q").vector(c.given).key("task").strings(rows);
+      write_target(w, so.target);
+      w.key("singular").value(r.singular).key("rank").value(r.rank).key("rank_max").value(rank_max);
+      w.key("tolerance").value(r.tolerance).key("sigma_min");
+      r.sigma_min ? w.value(*r.sigma_min) : w.null();
+      w.key("singular_values").vector(r.singular_values);
+      w.key("lost_directions").columns(r.lost_directions);
+      w.key("null_motions").columns(r.null_motions);
+      w.end_object().end_line();
+      return;
+    }
+    std::string& s = out.buffer();
+    s += table_header(robot, o.common, c);
+    if (!so.target.is_tool) s += "target: " + describe_target(so.target, p) + "\n";
+    s += std::string(r.singular ? "singular" : "not singular") + ": rank " +
+         std::to_string(r.rank) + " of rank_max " + std::to_string(rank_max) + " (task " +
+         o.task.task + ")\n";
+    s += "sigma_min (sigma_" + std::to_string(rank_max) +
+         "): " + (r.sigma_min ? table_number(*r.sigma_min, p) : std::string("none")) +
+         "   tolerance: " + table_number(r.tolerance, p) + "\n";
+    if (r.lost_directions.cols()) {
+      std::vector<std::string> cols;
+      for (Eigen::Index i = 0; i < r.lost_directions.cols(); ++i)
+        cols.push_back("d" + std::to_string(i + 1));
+      s += "lost directions (the arm cannot move along these):\n" +
+           format_matrix(r.lost_directions, rows, cols, p);
+    }
+    if (r.null_motions.cols()) {
+      std::vector<std::string> cols;
+      for (Eigen::Index i = 0; i < r.null_motions.cols(); ++i)
+        cols.push_back("n" + std::to_string(i + 1));
+      s += "null motions (joint rates that move nothing):\n" +
+           format_matrix(r.null_motions, joint_labels(robot.dof()), cols, p);
+    }
+    s += "\n";
+  });
+  if (o.fail_if_singular && singular > 0)
+    throw CheckFailed(std::to_string(singular) + " of " + std::to_string(total) +
+                      " configurations singular (--fail-if-singular)");
+}
+
+void progress_bar(double fraction) {
+  const int width = 30, done = static_cast<int>(fraction * width + 0.5);
+  if (fraction >= 1.0) {
+    std::fputs("\r\033[K", stderr);
+  } else {
+    std::fprintf(stderr, "\rsearching [%.*s%*s] %3d%%", done, "##############################",
+                 width - done, "", static_cast<int>(fraction * 100));
+  }
+  std::fflush(stderr);
+}
+
+void write_family_json(JsonWriter& w, const Robot& robot, const SingularFamily& f, bool deg,
+                       const std::vector<std::string>& rows) {
+  w.begin_object().key("description").value(describe(robot, f, deg));
+  w.key("rank").value(f.rank).key("depends_on").integers(f.depends_on);
+  w.key("independent_of").integers(f.independent_of);
+  if (f.depends_on.size() == 1) {
+    w.key("values").begin_array();
+    for (double x : f.values) w.value(shown(robot, deg, f.depends_on[0], x));
+    w.end_array();
+  }
+  if (f.depends_on.size() == 2) {
+    const bool curve = !f.curve.empty();
+    w.key("kind").value(curve ? "curve" : "points").key(curve ? "curve" : "points").begin_array();
+    for (const Eigen::Vector2d& x : curve ? f.curve : f.points)
+      w.begin_array()
+          .value(shown(robot, deg, f.depends_on[0], x(0)))
+          .value(shown(robot, deg, f.depends_on[1], x(1)))
+          .end_array();
+    w.end_array();
+  }
+  if (!f.meets.empty()) {
+    std::vector<int> meets;
+    for (int i : f.meets) meets.push_back(i + 1);
+    w.key("meets").integers(meets);
+  }
+  w.key("examples").begin_array();
+  for (const Eigen::VectorXd& q : f.examples) w.vector(shown(robot, deg, q));
+  w.end_array();
+  w.key("lost_directions").columns(f.lost_directions).key("lost_directions_rows").strings(rows);
+  w.key("geometry").strings(f.geometry).key("hits").value(f.hits).end_object();
+}
+
+std::string family_table(const Robot& robot, const SingularFamily& f, const std::string& title,
+                         bool deg, int p, const std::vector<std::string>& rows) {
+  std::string s = title + ": " + describe(robot, f, deg) + "\n";
+  s += "  rank " + std::to_string(f.rank) + "; depends on " + joints_text(f.depends_on) +
+       "; independent of " + joints_text(f.independent_of) + "   (" + std::to_string(f.hits) +
+       " starts)\n";
+  if (!f.meets.empty()) {
+    std::vector<int> meets;
+    for (int i : f.meets) meets.push_back(i + 1);
+    std::string m;
+    for (size_t i = 0; i < meets.size(); ++i) m += (i ? ", " : "") + std::to_string(meets[i]);
+    s += "  where families " + m + " meet\n";
+  }
+  if (f.depends_on.size() == 1) {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(f.values.size()));
+    for (size_t i = 0; i < f.values.size(); ++i)
+      v(static_cast<Eigen::Index>(i)) = shown(robot, deg, f.depends_on[0], f.values[i]);
+    s += "  values of q" + std::to_string(f.depends_on[0]) + ": " + format_vector(v, p) + "\n";
+  }
+  if (f.depends_on.size() == 2) {
+    const auto& pts = f.curve.empty() ? f.points : f.curve;
+    s += "  " + std::string(f.curve.empty() ? "points" : "curve") + " (" +
+         joints_text(f.depends_on) + "): " + std::to_string(pts.size()) + " points\n";
+    for (size_t i = 0; i < pts.size() && i < 12; ++i)
+      s += "    " + table_number(shown(robot, deg, f.depends_on[0], pts[i](0)), p) + ", " +
+           table_number(shown(robot, deg, f.depends_on[1], pts[i](1)), p) + "\n";
+    if (pts.size() > 12) s += "    ... (--format=json lists them all)\n";
+  }
+  for (const Eigen::VectorXd& q : f.examples)
+    s += "  example: " + format_vector(shown(robot, deg, q), p) + "\n";
+  for (const std::string& g : f.geometry) s += "  geometry: " + g + "\n";
+  if (f.lost_directions.cols()) {
+    std::vector<std::string> cols;
+    for (Eigen::Index i = 0; i < f.lost_directions.cols(); ++i)
+      cols.push_back("d" + std::to_string(i + 1));
+    s += "  lost directions at the first example:\n" +
+         format_matrix(f.lost_directions, rows, cols, p, "    ");
+  }
+  return s;
+}
+
+void run_search(const SingularityCliOptions& o) {
+  if (!o.common.q.empty())
+    throw UsageError("--search: expected no --q (the search picks configurations)");
+  if (o.samples < 1)
+    throw UsageError("--samples: expected a positive number, got " + std::to_string(o.samples));
+  const Robot robot = load(o.common);
+  SearchOptions so;
+  so.singularity = singularity_options(robot, o);
+  so.samples = o.samples;
+  so.seed = o.seed;
+  if (isatty(STDERR_FILENO)) so.progress = progress_bar;
+  const auto t0 = std::chrono::steady_clock::now();
+  const SearchResult r = search_singularities(robot, so);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool deg = o.common.deg;
+  const int p = o.common.precision;
+  const std::vector<std::string> rows = so.singularity.task.names();
+  const std::string name = robot.name().empty() ? o.common.robot_path : robot.name();
+  Output out;
+  std::string& s = out.buffer();
+  if (o.common.fmt() == Format::Json) {
+    JsonWriter w(s, p);
+    w.begin_object().key("robot").value(name).key("dof").value(robot.dof());
+    w.key("task").strings(rows);
+    write_target(w, so.singularity.target);
+    w.key("rank_max").value(r.rank_max);
+    if (so.singularity.tol)
+      w.key("tolerance").value(*so.singularity.tol);
+    else
+      w.key("relative_tolerance").value(so.singularity.relative_tolerance);
+    w.key("seed").value(static_cast<unsigned long>(o.seed)).key("samples").value(o.samples);
+    w.key("converged").value(r.converged).key("ranges").begin_array();
+    for (int j = 1; j <= robot.dof(); ++j) {
+      const Limits& l = r.ranges[static_cast<size_t>(j - 1)];
+      w.begin_object().key("joint").value(j).key("min").value(shown(robot, deg, j, l.lo));
+      w.key("max").value(shown(robot, deg, j, l.hi));
+      w.key("assumed").value(static_cast<bool>(r.assumed[static_cast<size_t>(j - 1)])).end_object();
+    }
+    w.end_array().key("families").begin_array();
+    for (const SingularFamily& f : r.families) write_family_json(w, robot, f, deg, rows);
+    w.end_array().key("intersections").begin_array();
+    for (const SingularFamily& f : r.intersections) write_family_json(w, robot, f, deg, rows);
+    w.end_array();
+    if (o.timing) w.key("time_s").value(seconds);
+    w.end_object().end_line();
+  } else {
+    s += "robot: " + name + " (" + std::to_string(robot.dof()) + " joints)   task: " + o.task.task +
+         "   rank_max: " + std::to_string(r.rank_max) + "\n";
+    if (!so.singularity.target.is_tool)
+      s += "target: " + describe_target(so.singularity.target, p) + "\n";
+    s += "searched " + std::to_string(o.samples) + " seeded starts (seed " +
+         std::to_string(o.seed) + ") within the joint ranges; " + std::to_string(r.converged) +
+         " reached the singular set\n";
+    for (int j = 1; j <= robot.dof(); ++j)
+      if (r.assumed[static_cast<size_t>(j - 1)])
+        s += "  q" + std::to_string(j) + " has no limits: searched [" +
+             table_number(shown(robot, deg, j, r.ranges[static_cast<size_t>(j - 1)].lo), p) + ", " +
+             table_number(shown(robot, deg, j, r.ranges[static_cast<size_t>(j - 1)].hi), p) + "]\n";
+    s += std::to_string(r.families.size()) + " famil" + (r.families.size() == 1 ? "y" : "ies") +
+         "\n";
+    for (size_t i = 0; i < r.families.size(); ++i)
+      s += "\n" +
+           family_table(robot, r.families[i], "family " + std::to_string(i + 1), deg, p, rows);
+    for (size_t i = 0; i < r.intersections.size(); ++i)
+      s += "\n" + family_table(robot, r.intersections[i], "intersection " + std::to_string(i + 1),
+                               deg, p, rows);
+    if (o.timing) s += "\ntime: " + table_number(seconds, 3) + " s\n";
+  }
+  out.commit();
+  out.flush();
+  if (o.fail_if_singular && !r.families.empty())
+    throw CheckFailed(std::to_string(r.families.size()) +
+                      " singular families within the joint ranges (--fail-if-singular)");
+}
+
+}  // namespace
+
+void add_singularities(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<SingularityCliOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "singularities",
+      "check configurations for singularity, or --search the arm's singular families");
+  add_common_options(sub, o->common);
+  add_target_options(sub, o->target);
+  add_task_option(sub, o->task);
+  sub->add_option("--tol", o->task.tol,
+                  "absolute tolerance: sigma <= TOL counts as zero (default 1e-10 * sigma_max)");
+  sub->add_flag("--search", o->search,
+                "search the joint space (within the limits) for singular families");
+  sub->add_option("--samples", o->samples, "--search: number of seeded starts")
+      ->capture_default_str();
+  sub->add_option("--seed", o->seed, "--search: seed of the starts")->capture_default_str();
+  sub->add_flag("--fail-if-singular", o->fail_if_singular,
+                "exit 1 if a configuration is singular (with --search: if any family is found)");
+  sub->add_flag("--timing", o->timing, "--search: add the time taken (time_s) to the output");
+  sub->footer(
+      "A configuration is singular for the task when rank J_task(q) < rank_max, i.e. when its\n"
+      "rank_max-th singular value is at or below the tolerance. Lost directions are unit "
+      "task-space\n"
+      "vectors (rows as the task) the arm cannot move along; null motions are unit joint-rate\n"
+      "vectors that move nothing. The search is deterministic for a given --seed.\n\n"
+      "Examples:\n"
+      "  moro-cli singularities robots/puma560.yaml --q=0,0.5,-0.3,0,0,0\n"
+      "  moro-cli singularities robots/planar_2r.yaml --task=vx,vy --search\n"
+      "  moro-cli singularities robots/puma560.yaml --search --format=json --seed=7\n"
+      "  moro-cli singularities robots/ur5.yaml --fail-if-singular < path.txt");
+  registry.push_back({sub, [o]() { o->search ? run_search(*o) : run_check(*o); }});
+}
+
+}  // namespace moro::cli
