@@ -1,5 +1,6 @@
 #include "common.hpp"
 
+#include <poll.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -185,10 +186,11 @@ namespace {
 constexpr size_t kMaxLine = 1 << 20;
 
 // Lines of a file descriptor, read in large blocks; each read returns what is available, so a
-// producer writing one line at a time is served at once.
+// producer writing one line at a time is served at once. `idle` runs before a read that would
+// wait (the results so far go out then, so the tool works as a filter in a live pipeline).
 class LineReader {
  public:
-  explicit LineReader(int fd) : fd_(fd), buf_(1 << 16) {}
+  LineReader(int fd, std::function<void()> idle) : fd_(fd), idle_(std::move(idle)), buf_(1 << 16) {}
 
   // The next line [b, e) without its '\n'; false at end of input. `too_long` when the line
   // exceeds kMaxLine (its rest is not read).
@@ -219,6 +221,8 @@ class LineReader {
         return true;
       }
       if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);
+      pollfd ready{fd_, POLLIN, 0};
+      if (::poll(&ready, 1, 0) == 0) idle_();
       const ssize_t got = ::read(fd_, buf_.data() + end_, buf_.size() - end_);
       if (got < 0) {
         if (errno == EINTR) continue;
@@ -231,6 +235,7 @@ class LineReader {
 
  private:
   int fd_;
+  std::function<void()> idle_;
   std::vector<char> buf_;
   size_t pos_ = 0, end_ = 0;
   bool eof_ = false;
@@ -274,7 +279,7 @@ void for_each_configuration(const CommonOptions& o, const Robot& robot, Output& 
     throw UsageError(
         "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line (e.g. "
         "printf '0 0 0 0 0 0\\n' | moro-cli jacobian ROBOT)");
-  LineReader reader(STDIN_FILENO);
+  LineReader reader(STDIN_FILENO, [&out] { out.flush(); });
   const char* b;
   const char* e;
   bool too_long;

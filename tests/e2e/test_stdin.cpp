@@ -1,6 +1,10 @@
 // Configurations on standard input: the three line formats, blank lines, input order, line
 // endings, empty input, and a terminal on stdin (the tool explains instead of waiting).
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -125,4 +129,44 @@ TEST(Stdin, ATerminalOnStdinGetsInstructionsAndExit2) {
   const auto q = moro::test::run_cli_tty({"jacobian", k2R, "--q=0,0", "--format=json"}, 10);
   EXPECT_EQ(q.exit_code, 0) << q.err;
   EXPECT_EQ(lines(q.out).size(), 1u);
+}
+
+// In a live pipeline each result goes out once the tool has read all the input there is, not only
+// when 64 KiB have piled up or the input ends.
+TEST(Stdin, ResultsFlowBeforeTheInputEnds) {
+  int in[2], out[2];
+  ASSERT_EQ(pipe(in), 0);
+  ASSERT_EQ(pipe(out), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    dup2(in[0], 0);
+    dup2(out[1], 1);
+    for (int fd : {in[0], in[1], out[0], out[1]}) close(fd);
+    std::string exe = MORO_CLI, cmd = "jacobian", robot = k2R, fmt = "--format=json";
+    char* argv[] = {exe.data(), cmd.data(), robot.data(), fmt.data(), nullptr};
+    execv(exe.c_str(), argv);
+    _exit(127);
+  }
+  close(in[0]);
+  close(out[1]);
+  signal(SIGPIPE, SIG_IGN);
+  ASSERT_EQ(write(in[1], "0 0\n", 4), 4);
+  // The first record arrives while stdin is still open (10 s at most).
+  std::string got;
+  char buf[4096];
+  pollfd p{out[0], POLLIN, 0};
+  while (got.find('\n') == std::string::npos && poll(&p, 1, 10000) > 0) {
+    const ssize_t n = read(out[0], buf, sizeof buf);
+    if (n <= 0) break;
+    got.append(buf, static_cast<size_t>(n));
+  }
+  close(in[1]);
+  for (ssize_t n; (n = read(out[0], buf, sizeof buf)) > 0;) (void)n;
+  close(out[0]);
+  int status = 0;
+  kill(pid, SIGKILL);  // in case it hangs; harmless once it has exited
+  waitpid(pid, &status, 0);
+  ASSERT_EQ(lines(got).size(), 1u) << got;
+  EXPECT_EQ(json::parse(lines(got)[0]).at("q"), json::parse("[0,0]"));
 }
