@@ -87,28 +87,35 @@ void add_rank(CLI::App& app, Registry& registry) {
          RankAnalyser analyser(task.size(), n);
          JsonWriter w(out.buffer(), p);
          const bool json = o->common.fmt() == Format::Json;
+         // Same in every record (rank_max too: it belongs to the robot and task, not to q).
+         const std::string task_fields = constant_fields([&](JsonWriter& c) {
+           c.key("task").strings(names);
+           if (!t.is_tool) write_target(c, t);
+           c.key("rank_max").value(rm.rank_max);
+         });
+         const std::string method_fields = constant_fields([&](JsonWriter& c) {
+           c.key("tolerance_source").value(tol ? "given" : "default: max(m,n)*eps*sigma_max");
+           c.key("rank_max_method").value(method);
+         });
          for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
            forward(robot, c.q, f);
            jacobian(robot, f, t, J);
            task_jacobian(J, task, Jt);
            const RankInfo& info = analyser.analyse(Jt, tol, rm.rank_max);
            if (json) {
-             w.begin_object().key("q").vector(c.given).key("task").strings(names);
-             if (!t.is_tool) write_target(w, t);
-             w.key("rank").value(info.rank).key("rank_max").value(info.rank_max);
+             w.begin_object().key("q").vector(c.given);
+             append_fields(out.buffer(), task_fields);
+             w.key("rank").value(info.rank);
              w.key("singular").value(info.singular).key("full_rank").value(info.full_rank);
              w.key("singular_values").vector(info.singular_values);
-             w.key("tolerance")
-                 .value(info.tolerance)
-                 .key("tolerance_source")
-                 .value(tolerance_source(info));
+             w.key("tolerance").value(info.tolerance);
              w.key("condition");
              if (info.condition)
                w.value(*info.condition);
              else
                w.null();
              w.key("manipulability").value(info.manipulability);
-             w.key("rank_max_method").value(method);
+             append_fields(out.buffer(), method_fields);
              if (o->directions) w.key("lost_directions").columns(lost_directions(Jt, info.rank));
              w.end_object().end_line();
              return;

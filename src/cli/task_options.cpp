@@ -67,6 +67,15 @@ std::string small_number(double v, int precision) {
   return s;
 }
 
+std::string constant_fields(const std::function<void(JsonWriter&)>& write) {
+  std::string text;
+  JsonWriter w(text, 0);
+  w.begin_object();
+  write(w);
+  w.end_object();
+  return text.substr(1, text.size() - 2);
+}
+
 void write_target(JsonWriter& w, const Target& t) {
   if (t.is_tool) {
     w.key("target").value("tool");

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -39,6 +40,15 @@ const char* tolerance_source(const RankInfo& info);
 // A number for a table that keeps tiny values (tolerances, residuals) instead of showing 0:
 // `precision` significant digits (default 6).
 std::string small_number(double v, int precision);
+
+// Fields that are the same in every record of a run, written once as JSON text ("k":v,...,
+// without braces) and appended with append_fields after at least one field of the record:
+// escaping a long string a million times is a measurable part of a rank stream.
+std::string constant_fields(const std::function<void(JsonWriter&)>& write);
+inline void append_fields(std::string& record, const std::string& fields) {
+  record += ',';
+  record += fields;
+}
 
 // JSON fields naming the target: "target": "tool", or "target": "point", "link", "point".
 void write_target(JsonWriter& w, const Target& t);
