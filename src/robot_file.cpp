@@ -1,5 +1,8 @@
 #include "moro/robot_file.hpp"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -32,13 +35,46 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// Messages are one line: control characters of the file's text are shown escaped.
+std::string one_line(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else
+      out += ch;
+  }
+  return out;
+}
+
+// A scalar as quoted in a message, shortened if long.
+std::string shown(const std::string& scalar) {
+  return scalar.size() <= 60 ? scalar : scalar.substr(0, 57) + "...";
+}
+
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "'" + shown(node.Scalar()) + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -47,14 +83,15 @@ class Loader {
   explicit Loader(std::string source) : source_(std::move(source)) {}
 
   Robot load(const YAML::Node& root) {
-    if (!root.IsMap()) fail(root, "expected a mapping with a 'joints' list at the top, got " + describe(root));
+    if (!root.IsMap())
+      fail(root, "expected a mapping with a 'joints' list at the top, got " + describe(root));
     check_keys(root, {"name", "angle_unit", "joints", "base", "tool"}, "top level");
     if (const YAML::Node unit = root["angle_unit"]) {
       const std::string u = scalar(unit, "angle_unit");
       if (u == "deg" || u == "degree" || u == "degrees")
         deg_ = true;
       else if (u != "rad" && u != "radian" && u != "radians")
-        fail(unit, "angle_unit: expected rad or deg, got '" + u + "'");
+        fail(unit, "angle_unit: expected rad or deg, got '" + shown(u) + "'");
     }
     std::string name;
     if (const YAML::Node n = root["name"]) name = scalar(n, "name");
@@ -80,7 +117,7 @@ class Loader {
     os << source_;
     const YAML::Mark m = node.Mark();
     if (!m.is_null() && m.line >= 0) os << ':' << m.line + 1 << ':' << m.column + 1;
-    os << ": " << msg;
+    os << ": " << one_line(msg);
     throw RobotFileError(os.str());
   }
 
@@ -88,12 +125,20 @@ class Loader {
                   const std::string& where) const {
     std::set<std::string> seen;
     for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) fail(kv.first, where + ": expected a key name, got " + describe(kv.first));
+      if (!kv.first.IsScalar())
+        fail(kv.first, where + ": expected a key name, got " + describe(kv.first));
       const std::string key = kv.first.Scalar();
-      if (!seen.insert(key).second) fail(kv.first, where + ": duplicate key '" + key + "'");
+      // yaml-cpp keeps both entries of a repeated key and node[key] reads the first: reject.
+      if (!seen.insert(key).second) fail(kv.first, where + ": duplicate key '" + shown(key) + "'");
       if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) !=
-          allowed.end())
+          allowed.end()) {
+        // An empty value's mark is wherever the next token starts (often the next line): name the
+        // key.
+        if (kv.second.IsNull())
+          fail(kv.first, (where == "top level" ? "" : where + ": ") + key +
+                             ": expected a value, got nothing (null)");
         continue;
+      }
       std::string list, best;
       size_t best_d = 3;
       for (const char* a : allowed) {
@@ -101,7 +146,7 @@ class Loader {
         const size_t d = edit_distance(key, a);
         if (d < best_d) best_d = d, best = a;
       }
-      fail(kv.first, where + ": unknown key '" + key + "'" +
+      fail(kv.first, where + ": unknown key '" + shown(key) + "'" +
                          (best.empty() ? "" : " (did you mean '" + best + "'?)") +
                          "; expected one of " + list);
     }
@@ -113,7 +158,8 @@ class Loader {
   }
 
   double number(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + ": expected a number or an expression, got " + describe(node));
+    if (!node.IsScalar())
+      fail(node, what + ": expected a number or an expression, got " + describe(node));
     try {
       return evaluate_expression(node.Scalar());
     } catch (const std::invalid_argument& e) {
@@ -129,9 +175,9 @@ class Loader {
   std::vector<double> numbers(const YAML::Node& node, size_t count, const std::string& what,
                               bool angles = false) const {
     if (!node.IsSequence() || node.size() != count)
-      fail(node, what + ": expected a list of " + std::to_string(count) + " numbers, got " +
-                     (node.IsSequence() ? "a list of " + std::to_string(node.size())
-                                        : describe(node)));
+      fail(node,
+           what + ": expected a list of " + std::to_string(count) + " numbers, got " +
+               (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
     std::vector<double> out;
     for (size_t i = 0; i < count; ++i)
       out.push_back(angles ? angle(node[i], what) : number(node[i], what));
@@ -140,7 +186,8 @@ class Loader {
 
   DHJoint joint(const YAML::Node& node, size_t index) const {
     const std::string where = "joint " + std::to_string(index);
-    if (!node.IsMap()) fail(node, where + ": expected a mapping of DH parameters, got " + describe(node));
+    if (!node.IsMap())
+      fail(node, where + ": expected a mapping of DH parameters, got " + describe(node));
     check_keys(node, {"type", "a", "alpha", "d", "theta", "limits", "com", "name"}, where);
     DHJoint j;
     const YAML::Node type = node["type"];
@@ -152,7 +199,8 @@ class Loader {
     else if (t == "prismatic" || t == "p")
       j.type = JointType::Prismatic;
     else
-      fail(type, where + ": type: expected revolute or prismatic (r or p), got '" + type.Scalar() + "'");
+      fail(type, where + ": type: expected revolute or prismatic (r or p), got '" +
+                     shown(type.Scalar()) + "'");
     if (const YAML::Node v = node["a"]) j.a = number(v, where + ": a");
     if (const YAML::Node v = node["alpha"]) j.alpha = angle(v, where + ": alpha");
     if (const YAML::Node v = node["d"]) j.d = number(v, where + ": d");
@@ -160,8 +208,8 @@ class Loader {
     if (const YAML::Node v = node["limits"]) {
       const auto lim = numbers(v, 2, where + ": limits", j.type == JointType::Revolute);
       if (lim[0] > lim[1])
-        fail(v, where + ": limits: expected [min, max] with min <= max, got [" + v[0].Scalar() +
-                    ", " + v[1].Scalar() + "]");
+        fail(v, where + ": limits: expected [min, max] with min <= max, got [" +
+                    shown(v[0].Scalar()) + ", " + shown(v[1].Scalar()) + "]");
       j.limits = Limits{lim[0], lim[1]};
     }
     if (const YAML::Node v = node["com"]) {
@@ -189,11 +237,13 @@ class Loader {
       }
     } else {
       if (!node.IsSequence() || node.size() != 4)
-        fail(node, what + ": expected a 4x4 matrix (a list of 4 rows) or {xyz: [...], rpy: [...]}, got " +
-                       (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
+        fail(node,
+             what + ": expected a 4x4 matrix (a list of 4 rows) or {xyz: [...], rpy: [...]}, got " +
+                 (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
       for (size_t r = 0; r < 4; ++r) {
         const auto row = numbers(node[r], 4, what + ": row " + std::to_string(r + 1));
-        for (size_t c = 0; c < 4; ++c) T(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+        for (size_t c = 0; c < 4; ++c)
+          T(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
       }
     }
     try {
@@ -212,29 +262,91 @@ class Loader {
 
 }  // namespace
 
-Robot parse_robot(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream os;
-    os << source;
-    if (!e.mark.is_null()) os << ':' << e.mark.line + 1 << ':' << e.mark.column + 1;
-    os << ": invalid YAML: " << e.msg;
-    throw RobotFileError(os.str());
+namespace {
+
+std::string place(const std::string& source, const YAML::Mark& m) {
+  std::ostringstream os;
+  os << source;
+  if (!m.is_null() && m.line >= 0) os << ':' << m.line + 1 << ':' << m.column + 1;
+  return os.str();
+}
+
+// Parser events of one document: where its first node starts and whether it is only a null.
+class DocumentScan : public YAML::EventHandler {
+ public:
+  YAML::Mark first = YAML::Mark::null_mark();
+  bool has_node = false, null_only = true;
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m, false); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    note(m, false);
   }
-  if (docs.empty()) throw RobotFileError(source + ": expected a robot description, got an empty file");
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(m, false);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    note(m, false);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& m, bool is_null = true) {
+    if (!has_node) first = m, has_node = true;
+    null_only = null_only && is_null;
+  }
+};
+
+// Checks that `text` holds exactly one non-empty YAML document before yaml-cpp builds it.
+// yaml-cpp 0.7's LoadAll never ends on a stray ',' at document level (jbeder/yaml-cpp#1040, fixed
+// upstream by #1319): each call yields a null document without consuming the token, so we scan
+// the event stream ourselves and stop where a null document repeats at the same place.
+void check_single_document(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  std::vector<DocumentScan> docs;
+  for (;;) {
+    DocumentScan scan;
+    if (!parser.HandleNextDocument(scan)) break;
+    if (!docs.empty() && scan.null_only && docs.back().null_only &&
+        scan.first.pos == docs.back().first.pos)
+      throw RobotFileError(place(source, scan.first) +
+                           ": invalid YAML: unexpected text outside any node");
+    docs.push_back(scan);
+    // A second document is an error either way; a third call only tells a stuck parser apart.
+    if (docs.size() == 3 || (docs.size() == 2 && !scan.null_only)) break;
+  }
+  if (docs.empty() || (docs.size() == 1 && docs.front().null_only))
+    throw RobotFileError(source + ": expected a robot description, got an empty file");
   if (docs.size() > 1)
-    throw RobotFileError(source + ": expected one YAML document, got " + std::to_string(docs.size()));
+    throw RobotFileError(place(source, docs[1].first) +
+                         ": expected one YAML document, got more (a second one starts here)");
+}
+
+}  // namespace
+
+Robot parse_robot(const std::string& text, const std::string& source) {
+  YAML::Node root;
   try {
-    return Loader(source).load(docs.front());
+    check_single_document(text, source);
+    root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw RobotFileError(source + ": invalid YAML: nested more than " + std::to_string(e.depth()) +
+                         " levels deep");
+  } catch (const YAML::Exception& e) {
+    throw RobotFileError(place(source, e.mark) + ": invalid YAML: " + e.msg);
+  }
+  try {
+    return Loader(source).load(root);
   } catch (const YAML::Exception& e) {
     // Defensive: any yaml-cpp conversion error still names the place.
-    std::ostringstream os;
-    os << source;
-    if (!e.mark.is_null()) os << ':' << e.mark.line + 1 << ':' << e.mark.column + 1;
-    os << ": " << e.msg;
-    throw RobotFileError(os.str());
+    throw RobotFileError(place(source, e.mark) + ": " + e.msg);
   }
 }
 
@@ -242,7 +354,8 @@ Robot load_robot(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw RobotFileError(path + ": cannot read the robot file: no such file");
+  if (ec || !fs::exists(st))
+    throw RobotFileError(path + ": cannot read the robot file: no such file");
   if (fs::is_directory(st)) throw RobotFileError(path + ": expected a robot file, got a directory");
   if (!fs::is_regular_file(st)) throw RobotFileError(path + ": expected a regular file");
   const std::uintmax_t size = fs::file_size(path, ec);
@@ -250,13 +363,15 @@ Robot load_robot(const std::string& path) {
     throw RobotFileError(path + ": expected a robot file of at most 16 MiB, got " +
                          std::to_string(size) + " bytes");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw RobotFileError(path + ": cannot read the robot file: permission denied or I/O error");
+  if (!in)
+    throw RobotFileError(path + ": cannot read the robot file: permission denied or I/O error");
   std::ostringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
   const size_t nul = text.find('\0');
   if (nul != std::string::npos) {
-    const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
+    const size_t line = 1 + static_cast<size_t>(std::count(
+                                text.begin(), text.begin() + static_cast<long>(nul), '\n'));
     throw RobotFileError(path + ":" + std::to_string(line) +
                          ": expected a YAML text file, got binary data (a NUL byte)");
   }

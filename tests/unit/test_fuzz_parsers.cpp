@@ -1,0 +1,316 @@
+// A seeded mutation fuzzer over the two text parsers, cheap enough for every test run: whatever
+// the bytes, parse_robot returns a valid Robot or throws RobotFileError, and parse_configuration
+// returns "" with n finite values or an "expected ..." message. Under ASan/UBSan in CI.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "common.hpp"
+#include "moro/jacobian.hpp"
+#include "moro/kinematics.hpp"
+#include "moro/robot_file.hpp"
+
+namespace {
+
+const std::vector<std::string>& robot_seeds() {
+  static const std::vector<std::string> seeds = {
+      "name: planar_2r\njoints:\n  - {type: revolute, a: 1}\n  - {type: revolute, a: 1}\n",
+      "# Stanford-like\nname: arm\nangle_unit: deg\njoints:\n"
+      "  - type: revolute\n    alpha: -90\n    d: 0.412\n    limits: [-170, 170]\n"
+      "  - type: r\n    alpha: 90\n    d: 0.154\n    com: [0, 0.1, 0]\n"
+      "  - type: prismatic\n    theta: -90\n    limits: [0.3, 1.2]\n"
+      "  - {type: r, alpha: -pi/2, name: wrist}\n"
+      "base: {xyz: [0, 0, 0.5], rpy: [0, 0, 45]}\n"
+      "tool: [[1,0,0,0],[0,1,0,0],[0,0,1,0.1],[0,0,0,1]]\n",
+      "joints:\n- type: p\n  d: 0.1+0.05\n  com: [0, 0, -0.05]\n- type: r\n  a: sqrt(2)/2\n  "
+      "theta: 2*pi/3\n"
+      "tool:\n  xyz: [0, 0, 0.2]\n",
+      "{joints: [{type: r, a: 0.5, alpha: pi/2}, {type: p, limits: [0, 1]}], base: "
+      "[[0,-1,0,1],[1,0,0,2],[0,0,1,3],[0,0,0,1]]}\n",
+  };
+  return seeds;
+}
+
+const char* const kYamlTokens[] = {"[",
+                                   "]",
+                                   "{",
+                                   "}",
+                                   ":",
+                                   ": ",
+                                   "- ",
+                                   ",",
+                                   "\n",
+                                   "\n  ",
+                                   "\t",
+                                   "---\n",
+                                   "...\n",
+                                   "&a ",
+                                   "*a",
+                                   "!!str ",
+                                   "!!map ",
+                                   "!<x> ",
+                                   "? ",
+                                   "|\n",
+                                   ">-\n",
+                                   "'",
+                                   "\"",
+                                   "\\",
+                                   "# c",
+                                   "~",
+                                   "<<: ",
+                                   "%YAML 1.2\n",
+                                   "%TAG ! x\n",
+                                   "pi/0",
+                                   "1e999",
+                                   "nan",
+                                   ".inf",
+                                   "-",
+                                   "1,2",
+                                   "type",
+                                   "joints",
+                                   "alpha",
+                                   "limits",
+                                   "com",
+                                   "base",
+                                   "tool",
+                                   "xyz",
+                                   "rpy",
+                                   "deg",
+                                   "revolute",
+                                   "prismatic",
+                                   "0x1p3",
+                                   "\xef\xbb\xbf",
+                                   "\xff\xfe",
+                                   "\x01",
+                                   "[[[[[[[[",
+                                   "]]]]]]]]",
+                                   "{a: {b: {c: ",
+                                   "\r\n",
+                                   " ",
+                                   "\"\\u00e9\"",
+                                   "sqrt(-1)",
+                                   "1e-400",
+                                   "9e307*10"};
+
+std::string mutate(std::string s, std::mt19937_64& rng) {
+  auto pick = [&](size_t n) {
+    return std::uniform_int_distribution<size_t>(0, n == 0 ? 0 : n - 1)(rng);
+  };
+  const int rounds = 1 + static_cast<int>(pick(4));
+  for (int r = 0; r < rounds; ++r) {
+    const size_t at = pick(s.size() + 1);
+    switch (pick(7)) {
+      case 0:  // flip a bit
+        if (!s.empty()) s[pick(s.size())] ^= static_cast<char>(1u << pick(8));
+        break;
+      case 1:  // insert a random byte
+        s.insert(s.begin() + static_cast<long>(at), static_cast<char>(pick(256)));
+        break;
+      case 2:  // delete a run
+        s.erase(std::min(at, s.size()), pick(8) + 1);
+        break;
+      case 3:  // truncate
+        s.resize(std::min(at, s.size()));
+        break;
+      case 4: {  // duplicate a line
+        const size_t b = s.rfind('\n', at == 0 ? 0 : at - 1), e = s.find('\n', at);
+        const size_t lb = b == std::string::npos ? 0 : b + 1;
+        const std::string line = s.substr(lb, (e == std::string::npos ? s.size() : e + 1) - lb);
+        if (line.empty()) break;
+        s.insert(lb, line.back() == '\n' ? line : line + "\n");
+        break;
+      }
+      case 5:  // a YAML token
+        s.insert(std::min(at, s.size()), kYamlTokens[pick(std::size(kYamlTokens))]);
+        break;
+      default: {  // splice a piece of another seed
+        const std::string& o = robot_seeds()[pick(robot_seeds().size())];
+        const size_t b = pick(o.size());
+        s.insert(std::min(at, s.size()), o.substr(b, pick(40) + 1));
+      }
+    }
+    if (s.size() > 8192) s.resize(8192);
+  }
+  return s;
+}
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (const unsigned char c : s) {
+    if (c >= 0x20 && c < 0x7f && c != '\\') {
+      out += static_cast<char>(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+void check_valid_robot(const moro::Robot& robot, const std::string& input) {
+  ASSERT_GE(robot.dof(), 1) << escaped(input);
+  const moro::Frames f = moro::forward(robot, Eigen::VectorXd::Zero(robot.dof()));
+  EXPECT_TRUE(moro::jacobian(robot, f).allFinite()) << escaped(input);
+  EXPECT_TRUE(f.T_tool().matrix().allFinite()) << escaped(input);
+}
+
+TEST(FuzzParsers, RobotFileMutationsParseOrThrowRobotFileError) {
+  std::mt19937_64 rng(0xF00D);
+  int accepted = 0, rejected = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int it = 0; it < 4000; ++it) {
+    const std::string text = mutate(robot_seeds()[it % robot_seeds().size()], rng);
+    try {
+      const moro::Robot robot = moro::parse_robot(text, "fuzz.yaml");
+      ++accepted;
+      check_valid_robot(robot, text);
+    } catch (const moro::RobotFileError& e) {
+      ++rejected;
+      const std::string what = e.what();
+      ASSERT_EQ(what.rfind("fuzz.yaml", 0), 0u) << what;
+      ASSERT_EQ(what.find('\n'), std::string::npos) << "not one line: " << escaped(what);
+    } catch (const std::exception& e) {
+      FAIL() << "unexpected " << typeid(e).name() << ": " << e.what()
+             << "\ninput: " << escaped(text);
+    }
+    if (std::chrono::steady_clock::now() - start > std::chrono::seconds(3))
+      break;  // slow sanitizer builds
+  }
+  // Both outcomes occur: the mutations are neither all harmless nor all fatal.
+  EXPECT_GT(accepted, 100);
+  EXPECT_GT(rejected, 1000);
+}
+
+// n numbers in one of the accepted layouts, then perhaps one byte spoilt.
+std::string near_valid_line(int n, std::mt19937_64& rng) {
+  static const char* const kNumbers[] = {"0",  "-1", "2.5", "+3",   "1e-3",
+                                         ".5", "5.", "-0",  "1E+2", "123456789"};
+  static const char* const kSeparators[] = {",", ", ", " ", "\t", " , "};
+  const int style = static_cast<int>(rng() % 3);
+  std::string line = style == 1 ? "[" : style == 2 ? "{\"q\": [" : "";
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) line += style == 0 ? kSeparators[rng() % std::size(kSeparators)] : ", ";
+    line += kNumbers[rng() % std::size(kNumbers)];
+  }
+  line += style == 1 ? "]" : style == 2 ? "]}" : "";
+  if (rng() % 3 == 0) line[rng() % line.size()] = static_cast<char>(rng() % 256);
+  return line;
+}
+
+std::string random_configuration_line(std::mt19937_64& rng) {
+  static const char* const kTokens[] = {"0",
+                                        "1",
+                                        "-2.5",
+                                        "+3",
+                                        "1e-3",
+                                        "1e999",
+                                        "-1e999",
+                                        "nan",
+                                        "inf",
+                                        "-inf",
+                                        ".5",
+                                        "5.",
+                                        "0x10",
+                                        "1e",
+                                        "e5",
+                                        "-",
+                                        "+",
+                                        ".",
+                                        ",",
+                                        ", ",
+                                        " ",
+                                        "\t",
+                                        "  ",
+                                        ",,",
+                                        "[",
+                                        "]",
+                                        "{",
+                                        "}",
+                                        "\"q\"",
+                                        ":",
+                                        "\"q\":",
+                                        "null",
+                                        "true",
+                                        "\"1\"",
+                                        "[1",
+                                        "1]",
+                                        "{\"q\": [",
+                                        "]}",
+                                        "\r",
+                                        "\xff",
+                                        "1,2,3",
+                                        "[0, 0]",
+                                        "{\"q\": [0.1, 0.2]}",
+                                        "\"\\u0000\"",
+                                        "[[[[",
+                                        "]]]]"};
+  std::string line;
+  const size_t count = std::uniform_int_distribution<size_t>(0, 12)(rng);
+  for (size_t i = 0; i < count; ++i)
+    line += kTokens[std::uniform_int_distribution<size_t>(0, std::size(kTokens) - 1)(rng)];
+  if (std::bernoulli_distribution(0.2)(rng) && !line.empty())
+    line[std::uniform_int_distribution<size_t>(0, line.size() - 1)(rng)] =
+        static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
+  return line;
+}
+
+TEST(FuzzParsers, ConfigurationLinesParseOrSayWhatIsExpected) {
+  std::mt19937_64 rng(0xBEEF);
+  int accepted = 0, rejected = 0;
+  std::vector<double> out;
+  for (int it = 0; it < 20000; ++it) {
+    const int n = std::uniform_int_distribution<int>(1, 9)(rng);
+    const std::string line = it % 2 ? random_configuration_line(rng) : near_valid_line(n, rng);
+    const std::string err =
+        moro::cli::parse_configuration(line.data(), line.data() + line.size(), n, out);
+    if (err.empty()) {
+      ++accepted;
+      ASSERT_EQ(static_cast<int>(out.size()), n) << escaped(line);
+      for (const double v : out) ASSERT_TRUE(std::isfinite(v)) << escaped(line);
+    } else {
+      ++rejected;
+      ASSERT_EQ(err.rfind("expected ", 0), 0u) << err << "\ninput: " << escaped(line);
+    }
+  }
+  EXPECT_GT(accepted, 100);
+  EXPECT_GT(rejected, 1000);
+}
+
+TEST(FuzzParsers, ConfigurationRoundTripsPrintedDoubles) {
+  // Independent of the parser: values printed shortest-round-trip must come back bit for bit.
+  std::mt19937_64 rng(0xC0FFEE);
+  std::uniform_real_distribution<double> mag(-12, 12);
+  std::vector<double> out;
+  for (int it = 0; it < 2000; ++it) {
+    const int n = std::uniform_int_distribution<int>(1, 9)(rng);
+    std::vector<double> q(static_cast<size_t>(n));
+    for (double& v : q)
+      v = (rng() & 1 ? -1 : 1) * std::pow(10.0, mag(rng)) *
+          std::generate_canonical<double, 53>(rng);
+    const int style = static_cast<int>(rng() % 4);  // plain commas, blanks, JSON array, JSON object
+    std::string line = style == 2 ? "[" : style == 3 ? "{\"q\": [" : "";
+    for (int i = 0; i < n; ++i) {
+      char buf[32];
+      const auto res = std::to_chars(buf, buf + sizeof buf, q[static_cast<size_t>(i)]);
+      if (i > 0) line += style == 1 ? " \t " : ", ";
+      line.append(buf, res.ptr);
+    }
+    line += style == 2 ? "]" : style == 3 ? "]}" : "";
+    const std::string err =
+        moro::cli::parse_configuration(line.data(), line.data() + line.size(), n, out);
+    ASSERT_EQ(err, "") << line;
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(out[static_cast<size_t>(i)], q[static_cast<size_t>(i)]) << line;
+  }
+}
+
+}  // namespace
