@@ -41,8 +41,8 @@ void add_nullspace(CLI::App& app, Registry& registry) {
       "largest-magnitude entry positive; residual = ||J N||_2.\n\n"
       "Examples:\n"
       "  moro-cli nullspace robots/planar_3r.yaml --q=0.2,0.8,-0.4 --task=vx,vy\n"
-      "  moro-cli nullspace robots/iiwa14.yaml --q=0.1,0.2,0.3,0.4,0.5,0.6,0.7 --format=json\n"
-      "  moro-cli nullspace robots/iiwa14.yaml --q=0,1,0,1,0,1,0 --project=1,0,0,0,0,0,0");
+      "  moro-cli nullspace robots/kuka_lwr4.yaml --q=0.1,0.2,0.3,0.4,0.5,0.6,0.7 --format=json\n"
+      "  moro-cli nullspace robots/kuka_lwr4.yaml --q=0,1,0,1,0,1,0 --project=1,0,0,0,0,0,0");
   registry.push_back(
       {sub, [o]() {
          const Robot robot = load(o->common);
