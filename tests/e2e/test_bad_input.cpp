@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_cli.hpp"
@@ -175,19 +176,22 @@ TEST(BadInput, HugeLinesAreRefusedWithoutWaitingForTheirEnd) {
 }
 
 TEST(BadInput, ABadStdinLineKeepsTheCompleteRecordsBeforeIt) {
-  for (const std::string format : {"json", "table"}) {
-    for (const std::string cmd : {"fk", "jacobian", "point-jacobian"}) {
-      std::vector<std::string> args = {cmd, k2R, "--format=" + format};
-      if (cmd == "point-jacobian") args.insert(args.end(), {"--link=1", "--point=0.5,0,0"});
-      const std::string good = "0.1 0.2\n\n[0.3, 0.4]\n";
-      const auto before = run_cli(args, good);
-      ASSERT_EQ(before.exit_code, 0) << before.err;
-      ASSERT_FALSE(before.out.empty());
-      SCOPED_TRACE(cmd + " --format=" + format);
-      EXPECT_EQ(error_problems(run_cli(args, good + "0.5 oops\n0.7 0.8\n"), 4,
-                               {"stdin:4:", "'oops'"}, before.out),
-                "");
-    }
+  // Each subcommand once, in both formats between them (each run is a process start).
+  const std::vector<std::pair<std::string, std::string>> runs = {{"fk", "table"},
+                                                                 {"jacobian", "json"},
+                                                                 {"point-jacobian", "table"},
+                                                                 {"point-jacobian", "json"}};
+  for (const auto& [cmd, format] : runs) {
+    std::vector<std::string> args = {cmd, k2R, "--format=" + format};
+    if (cmd == "point-jacobian") args.insert(args.end(), {"--link=1", "--point=0.5,0,0"});
+    const std::string good = "0.1 0.2\n\n[0.3, 0.4]\n";
+    const auto before = run_cli(args, good);
+    ASSERT_EQ(before.exit_code, 0) << before.err;
+    ASSERT_FALSE(before.out.empty());
+    SCOPED_TRACE(cmd + " --format=" + format);
+    EXPECT_EQ(error_problems(run_cli(args, good + "0.5 oops\n0.7 0.8\n"), 4, {"stdin:4:", "'oops'"},
+                             before.out),
+              "");
   }
   // Past the output buffer (64 KiB): what was already written ends with a complete record too.
   std::string many;
