@@ -264,7 +264,7 @@ void run_search(const SingularityCliOptions& o) {
     for (size_t i = 0; i < r.intersections.size(); ++i)
       s += "\n" + family_table(robot, r.intersections[i], "intersection " + std::to_string(i + 1),
                                deg, p, rows);
-    if (o.timing) s += "\ntime: " + table_number(seconds, 3) + " s\n";
+    s += "\ntime: " + table_number(seconds, 3) + " s\n";  // tables are for people: always timed
   }
   out.commit();
   out.flush();
@@ -292,7 +292,8 @@ void add_singularities(CLI::App& app, Registry& registry) {
   sub->add_option("--seed", o->seed, "--search: seed of the starts")->capture_default_str();
   sub->add_flag("--fail-if-singular", o->fail_if_singular,
                 "exit 1 if a configuration is singular (with --search: if any family is found)");
-  sub->add_flag("--timing", o->timing, "--search: add the time taken (time_s) to the output");
+  sub->add_flag("--timing", o->timing, "--search: add the time taken (time_s) to the JSON output; off by default so that the "
+                "same seed gives the same bytes (tables always show the time)");
   sub->footer(
       "A configuration is singular for the task when rank J_task(q) < rank_max, i.e. when its\n"
       "rank_max-th singular value is at or below the tolerance. Lost directions are unit "
