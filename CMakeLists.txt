@@ -39,6 +39,13 @@ add_library(moro_cli_lib STATIC ${MORO_CLI_SOURCES})
 target_include_directories(moro_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(moro_cli_lib PUBLIC moro CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(moro_cli_lib PUBLIC MORO_VERSION="${PROJECT_VERSION}")
+# Dragonbox (header-only) gives shortest round-trip digits faster than libstdc++'s
+# std::to_chars, with the same text; without it the JSON writer uses std::to_chars.
+find_package(dragonbox QUIET)
+if(TARGET dragonbox::dragonbox)
+  target_link_libraries(moro_cli_lib PRIVATE dragonbox::dragonbox)
+  target_compile_definitions(moro_cli_lib PRIVATE MORO_HAVE_DRAGONBOX=1)
+endif()
 
 add_executable(moro-cli src/cli/main.cpp)
 target_link_libraries(moro-cli PRIVATE moro_cli_lib)

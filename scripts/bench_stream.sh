@@ -43,9 +43,10 @@ for cmd in $commands; do
   for n in $counts; do
     input=$(gen "$n")
     log="$work/time-$cmd-$n.log"
-    /usr/bin/time -v "$cli" "$cmd" "$robot" --format="$format" <"$input" >"$work/out-$cmd.txt" 2>"$log" ||
-      { echo "$cmd failed:"; tail -5 "$log"; exit 1; }
-    lines=$(wc -l <"$work/out-$cmd.txt")
+    # Output goes through a pipe to wc (a 1M-line Jacobian stream is ~0.9 GB of JSON).
+    lines=$( (/usr/bin/time -v "$cli" "$cmd" "$robot" --format="$format" <"$input" 2>"$log" ||
+      echo "failed" >&2) | wc -l)
+    grep -q 'Exit status: 0' "$log" || { echo "$cmd failed:"; tail -5 "$log"; exit 1; }
     [[ $lines -eq $n ]] || { echo "$cmd: expected $n output lines, got $lines" >&2; exit 1; }
     awk -v cmd="$cmd" -v n="$n" '
       /Elapsed \(wall clock\)/ { t = $NF; k = split(t, a, ":"); wall = 0
@@ -57,4 +58,3 @@ for cmd in $commands; do
                    n / wall, n / cpu, rss }' "$log"
   done
 done
-rm -f "$work"/out-*.txt

@@ -3,8 +3,8 @@
 # Usage: scripts/install-deps.sh [--bench]   (--bench adds Google Benchmark and Orocos KDL)
 set -euo pipefail
 pkgs=(build-essential cmake libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
-      libmuparser-dev libgtest-dev)
-if [[ "${1:-}" == "--bench" ]]; then pkgs+=(libbenchmark-dev liborocos-kdl-dev hyperfine); fi
+      libmuparser-dev libgtest-dev libdragonbox-dev)
+if [[ "${1:-}" == "--bench" ]]; then pkgs+=(libbenchmark-dev liborocos-kdl-dev hyperfine time); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

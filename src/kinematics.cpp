@@ -11,15 +11,46 @@ Eigen::Isometry3d Pose::isometry() const {
   return T;
 }
 
-Eigen::Matrix4d Pose::matrix() const { return isometry().matrix(); }
+Eigen::Matrix4d Pose::matrix() const {
+  return isometry().matrix();
+}
 
 namespace {
 // cos/sin of theta_i = q + offset, by the angle-addition formula so that an exact offset (say
-// pi/2) stays exact at q = 0.
+// pi/2) stays exact at q = 0. A zero offset (the usual case) needs no addition: same values.
 inline void joint_angle(double q, const Robot::Trig& t, double& c, double& s) {
   const double sq = std::sin(q), cq = std::cos(q);
+  if (t.st == 0 && t.ct == 1) {
+    c = cq;
+    s = sq;
+    return;
+  }
   c = cq * t.ct - sq * t.st;
   s = sq * t.ct + cq * t.st;
+}
+
+// R_i = R_{i-1} Rz(theta) Rx(alpha) and p_i = p_{i-1} + d z_{i-1} + a x_i, column by column
+// (never a 4x4 product). Twists of 0 and +-pi/2 are exact in Trig (sa or ca is 0), so their
+// branches drop only products with an exact 0 or 1: the same values, fewer flops.
+inline void dh_step(const Pose& prev, double ct, double st, const Robot::Trig& t, double a,
+                    double d, Pose& cur) {
+  const Eigen::Vector3d x0 = prev.R.col(0), y0 = prev.R.col(1), z0 = prev.R.col(2);
+  const Eigen::Vector3d x = ct * x0 + st * y0;
+  const Eigen::Vector3d yr = ct * y0 - st * x0;
+  cur.R.col(0) = x;
+  if (t.sa == 0) {
+    cur.R.col(1) = t.ca * yr;
+    cur.R.col(2) = t.ca * z0;
+  } else if (t.ca == 0) {
+    cur.R.col(1) = t.sa * z0;
+    cur.R.col(2) = -t.sa * yr;
+  } else {
+    cur.R.col(1) = t.ca * yr + t.sa * z0;
+    cur.R.col(2) = t.ca * z0 - t.sa * yr;
+  }
+  cur.p = prev.p;
+  if (d != 0) cur.p += d * z0;
+  if (a != 0) cur.p += a * x;
 }
 }  // namespace
 
@@ -45,20 +76,15 @@ void forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Fra
       st = t.st;
       d = q[i] + j.d;
     }
-    const Pose& prev = out.T_[static_cast<size_t>(i)];
-    Pose& cur = out.T_[static_cast<size_t>(i) + 1];
-    // Columns of R_{i-1} Rz(theta) Rx(alpha): x' and y' after Rz, then y, z after Rx.
-    const Eigen::Vector3d x0 = prev.R.col(0), y0 = prev.R.col(1), z0 = prev.R.col(2);
-    const Eigen::Vector3d x = ct * x0 + st * y0;
-    const Eigen::Vector3d yr = ct * y0 - st * x0;
-    cur.R.col(0) = x;
-    cur.R.col(1) = t.ca * yr + t.sa * z0;
-    cur.R.col(2) = t.ca * z0 - t.sa * yr;
-    cur.p = prev.p + d * z0 + j.a * x;
+    dh_step(out.T_[static_cast<size_t>(i)], ct, st, t, j.a, d, out.T_[static_cast<size_t>(i) + 1]);
   }
   const Pose& last = out.T_[static_cast<size_t>(n)];
-  out.tool_.R = last.R * robot.tool().linear();
-  out.tool_.p = last.p + last.R * robot.tool().translation();
+  if (robot.has_tool()) {
+    out.tool_.R = last.R * robot.tool().linear();
+    out.tool_.p = last.p + last.R * robot.tool().translation();
+  } else {
+    out.tool_ = last;
+  }
 }
 
 Frames forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q) {

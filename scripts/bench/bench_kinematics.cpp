@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -139,6 +140,27 @@ void BM_AnalyseRank(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AnalyseRank);
+
+// For comparison: the same singular values from a fixed-size 6 x 6 JacobiSVD (no heap, loops
+// unrolled), what a 6-joint full-task analysis could use instead of the dynamic-size one.
+void BM_JacobiSVDFixed6x6(benchmark::State& state) {
+  const moro::Robot& robot = puma();
+  const Eigen::MatrixXd& Q = configurations();
+  std::vector<Eigen::Matrix<double, 6, 6>> Js(kRing);
+  moro::Frames f(kDof);
+  for (int k = 0; k < kRing; ++k) {
+    moro::forward(robot, Q.col(k), f);
+    Js[static_cast<size_t>(k)] = moro::jacobian(robot, f);
+  }
+  int k = 0;
+  for (auto _ : state) {
+    Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>, Eigen::NoQRPreconditioner> svd(
+        Js[static_cast<size_t>(k)]);
+    benchmark::DoNotOptimize(svd.singularValues().data());
+    k = (k + 1) & (kRing - 1);
+  }
+}
+BENCHMARK(BM_JacobiSVDFixed6x6);
 
 #ifdef MORO_BENCH_KDL
 KDL::Chain make_kdl_puma() {

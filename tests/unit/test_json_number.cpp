@@ -1,0 +1,98 @@
+// The JSON writer's shortest-number text must be exactly std::to_chars's (the independent
+// reference): same digits, same fixed/scientific choice, on every kind of double.
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "json_writer.hpp"
+
+namespace {
+
+std::string reference(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v + 0.0).ptr);
+}
+
+std::string ours(double v) {
+  std::string s;
+  moro::cli::append_number(s, v, 0);
+  return s;
+}
+
+TEST(JsonNumber, EdgeValuesMatchToChars) {
+  const double values[] = {0.0,
+                           -0.0,
+                           1.0,
+                           -1.0,
+                           0.5,
+                           0.1,
+                           1e-4,
+                           1e-5,
+                           1e-3,
+                           0.001234,
+                           1234.5,
+                           10000.0,
+                           100000.0,
+                           1e15,
+                           1e16,
+                           1e21,
+                           1e22,
+                           1e23,
+                           123456.0,
+                           1e100,
+                           1e-100,
+                           1e-300,
+                           5e-324,
+                           2.2250738585072014e-308,
+                           1.7976931348623157e308,
+                           0x1p53,
+                           0x1p53 - 1,
+                           -0x1p53 + 1,
+                           0x1p60,
+                           9007199254740993.0,
+                           3.14159265358979323846,
+                           6.123233995736766e-17,
+                           0.3,
+                           2.0 / 3.0};
+  for (double v : values) EXPECT_EQ(ours(v), reference(v)) << v;
+}
+
+TEST(JsonNumber, RandomDoublesMatchToChars) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> e10(-30, 30);
+  for (int i = 0; i < 100000; ++i) {
+    // Arbitrary bit patterns (every exponent), Jacobian-like entries, and scaled values.
+    const std::uint64_t bits = rng();
+    double any;
+    std::memcpy(&any, &bits, sizeof any);
+    if (std::isfinite(any)) {
+      ASSERT_EQ(ours(any), reference(any)) << any;
+    }
+    const double u = unit(rng);
+    ASSERT_EQ(ours(u), reference(u)) << u;
+    const double s = u * std::pow(10.0, e10(rng));
+    ASSERT_EQ(ours(s), reference(s)) << s;
+    const double k = std::round(s);
+    ASSERT_EQ(ours(k), reference(k)) << k;
+  }
+}
+
+TEST(JsonNumber, NonFinitePrintsNull) {
+  EXPECT_EQ(ours(std::numeric_limits<double>::quiet_NaN()), "null");
+  EXPECT_EQ(ours(-std::numeric_limits<double>::infinity()), "null");
+}
+
+TEST(JsonNumber, PrecisionUsesGeneralFormat) {
+  std::string s;
+  moro::cli::append_number(s, 2.0 / 3.0, 6);
+  EXPECT_EQ(s, "0.666667");
+}
+
+}  // namespace
