@@ -411,4 +411,51 @@ TEST(DocsCli, EveryJsonKeyTheExamplesPrintIsDocumented) {
     EXPECT_TRUE(with_json.count(s)) << "docs/cli.md has no --format=json example for " << s;
 }
 
+TEST(DocsCli, TerminalMessageIsWhatATerminalGets) {
+  std::string shown;
+  for (const Block& b : doc().blocks)
+    for (const std::string& l : b.body)
+      if (l.find("no configuration given") != std::string::npos) shown = l;
+  ASSERT_FALSE(shown.empty()) << "docs/cli.md no longer shows the terminal-on-stdin message";
+  const auto r = moro::test::run_cli_tty({"jacobian", moro::test::robot("planar_2r.yaml")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, shown + "\n");
+}
+
+// GitHub's heading anchor: lower case, punctuation dropped, spaces to '-'.
+std::string anchor(const std::string& heading) {
+  std::string a;
+  for (unsigned char c : heading) {
+    if (c >= 'A' && c <= 'Z')
+      a += static_cast<char>(c - 'A' + 'a');
+    else if (c == ' ')
+      a += '-';
+    else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c >= 0x80)
+      a += static_cast<char>(c);
+  }
+  return a;
+}
+
+TEST(DocsCli, LinksPointToExistingFilesAndHeadings) {
+  std::ifstream in(MORO_SOURCE_DIR "/docs/cli.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  static const std::regex link("\\]\\(([a-z_.-]*\\.md|)(#[^)]*)?\\)");
+  int checked = 0;
+  for (std::sregex_iterator it(text.begin(), text.end(), link), end; it != end; ++it) {
+    const std::string file = (*it)[1].str().empty() ? "cli.md" : (*it)[1].str();
+    std::ifstream target(std::string(MORO_SOURCE_DIR "/docs/") + file);
+    ASSERT_TRUE(target.good()) << "docs/cli.md links to docs/" << file << ", which does not exist";
+    ++checked;
+    if (!(*it)[2].matched) continue;
+    std::set<std::string> anchors;
+    for (std::string l; std::getline(target, l);)
+      if (l.rfind('#', 0) == 0) anchors.insert(anchor(l.substr(l.find_first_not_of('#') + 1)));
+    EXPECT_TRUE(anchors.count((*it)[2].str().substr(1)))
+        << "docs/cli.md links to " << file << (*it)[2].str() << ", a heading that does not exist";
+  }
+  EXPECT_GE(checked, 10);
+}
+
 }  // namespace
