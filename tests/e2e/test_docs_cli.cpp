@@ -208,11 +208,15 @@ struct Ran {
   Run run;
 };
 
+const Doc& doc() {
+  static const Doc d = read_doc();
+  return d;
+}
+
 // Every example, run once for all the tests below.
 const std::vector<Ran>& all_runs() {
   static const std::vector<Ran> runs = [] {
-    static const Doc doc = read_doc();
-    const std::vector<Example> ex = examples(doc);
+    const std::vector<Example> ex = examples(doc());
     std::vector<Ran> r(ex.size());
     std::vector<Child> children(ex.size());
     // A few at a time: the examples are short, so their wall time is mostly process start-up.
@@ -227,11 +231,6 @@ const std::vector<Ran>& all_runs() {
     return r;
   }();
   return runs;
-}
-
-const Doc& doc() {
-  static const Doc d = read_doc();
-  return d;
 }
 
 // Subcommand names from `moro-cli --help` (run once).
