@@ -137,7 +137,8 @@ Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng) {
 
 std::string RankMax::method() const {
   std::ostringstream os;
-  os << "sampled: largest rank at " << evaluated << " seeded random configurations within the "
+  os << "sampled: largest rank at " << evaluated << " seeded random configuration"
+     << (evaluated == 1 ? "" : "s") << " within the "
      << "joint limits (seed " << seed << ", at most " << samples << ", stopping at min(m,n)); "
      << "sigma counts above " << relative_tolerance
      << " * max(sigma_max, largest column norm of J)";

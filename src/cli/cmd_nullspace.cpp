@@ -34,7 +34,7 @@ void add_nullspace(CLI::App& app, Registry& registry) {
   add_target_options(sub, o->target);
   sub->add_option("--project", o->project,
                   "joint velocity QD (n rates): also give its null-space component "
-                  "(I - J^+ J) QD as `projection`");
+                  "(I - J^+ J) QD as `projection` (deg/s for revolute joints with --deg)");
   sub->footer(
       "The basis spans the joint velocities qd with J qd = 0 for the --task rows (rank as in\n"
       "`moro-cli rank`, same --tol). Each vector is unit length, mutually orthogonal, with its\n"
@@ -53,6 +53,15 @@ void add_nullspace(CLI::App& app, Registry& registry) {
          std::optional<Eigen::VectorXd> qd;
          if (!o->project.empty())
            qd = parse_vector_option(o->project, "--project", n, "joint rates");
+         // With --deg, QD and its projection are in deg/s for revolute joints; the projector
+         // works in rad/s, so that mixed revolute/prismatic arms keep the metric of J.
+         Eigen::VectorXd rate_unit = Eigen::VectorXd::Ones(n);
+         if (o->common.deg)
+           for (int i = 1; i <= n; ++i)
+             if (robot.is_revolute(i)) rate_unit(i - 1) = M_PI / 180.0;
+         auto projection = [&](const NullSpace& ns) -> Eigen::VectorXd {
+           return project_onto_null_space(ns, qd->cwiseProduct(rate_unit)).cwiseQuotient(rate_unit);
+         };
          const RankMax rm = estimate_rank_max(robot, task, t);
          const std::string method = rm.method();
          const std::vector<std::string> names = task.names();
@@ -81,8 +90,7 @@ void add_nullspace(CLI::App& app, Registry& registry) {
                  .key("tolerance_source")
                  .value(tolerance_source(info));
              w.key("rank_max_method").value(method);
-             if (qd)
-               w.key("qd").vector(*qd).key("projection").vector(project_onto_null_space(ns, *qd));
+             if (qd) w.key("qd").vector(*qd).key("projection").vector(projection(ns));
              w.end_object().end_line();
              return;
            }
@@ -98,7 +106,7 @@ void add_nullspace(CLI::App& app, Registry& registry) {
            if (qd) {
              Eigen::MatrixXd both(n, 2);
              both.col(0) = *qd;
-             both.col(1) = project_onto_null_space(ns, *qd);
+             both.col(1) = projection(ns);
              s += "projection (I - J^+ J) qd:\n" +
                   format_matrix(both, joint_labels(n), {"qd", "projection"}, p);
            }

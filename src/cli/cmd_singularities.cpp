@@ -289,11 +289,21 @@ void add_singularities(CLI::App& app, Registry& registry) {
                 "search the joint space (within the limits) for singular families");
   sub->add_option("--samples", o->samples, "--search: number of seeded starts")
       ->capture_default_str();
-  sub->add_option("--seed", o->seed, "--search: seed of the starts")->capture_default_str();
+  sub->add_option("--seed", o->seed, "--search: seed of the starts (0 .. 2^64-1)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.find_first_not_of("0123456789") == std::string::npos && !v.empty()
+                       ? std::string()
+                       : "expected a non-negative integer, got '" + v.substr(0, 40) + "'";
+          },
+          "UINT"))
+      ->capture_default_str();
   sub->add_flag("--fail-if-singular", o->fail_if_singular,
                 "exit 1 if a configuration is singular (with --search: if any family is found)");
-  sub->add_flag("--timing", o->timing, "--search: add the time taken (time_s) to the JSON output; off by default so that the "
-                "same seed gives the same bytes (tables always show the time)");
+  sub->add_flag(
+      "--timing", o->timing,
+      "--search: add the time taken (time_s) to the JSON output; off by default so that the "
+      "same seed gives the same bytes (tables always show the time)");
   sub->footer(
       "A configuration is singular for the task when rank J_task(q) < rank_max, i.e. when its\n"
       "rank_max-th singular value is at or below the tolerance. Lost directions are unit "

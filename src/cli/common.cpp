@@ -133,12 +133,19 @@ std::string parse_configuration(const char* begin, const char* end, int n,
   while (end > begin && is_blank(end[-1])) --end;
   if (begin < end && *begin == '{') {
     nlohmann::json j;
+    int q_keys = 0;  // nlohmann keeps the last of duplicate keys; a second "q" is ambiguous
+    const nlohmann::json::parser_callback_t count_q =
+        [&q_keys](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+          if (depth == 1 && event == nlohmann::json::parse_event_t::key && parsed == "q") ++q_keys;
+          return true;
+        };
     try {
-      j = nlohmann::json::parse(begin, end);
+      j = nlohmann::json::parse(begin, end, count_q);
     } catch (const nlohmann::json::exception& e) {
       return "expected a JSON object {\"q\": [...]}, got invalid JSON (" + json_reason(e.what()) +
              ")";
     }
+    if (q_keys > 1) return "expected one \"q\" in the JSON object, got " + std::to_string(q_keys);
     const auto it = j.find("q");
     if (it == j.end() || !it->is_array())
       return "expected a JSON object with a \"q\" array, got " +

@@ -136,6 +136,27 @@ TEST(RankCli, PointTargetAndTable) {
     EXPECT_NE(t.out.find(s), std::string::npos) << s << "\n" << t.out;
 }
 
+TEST(NullspaceCli, ProjectionWithDegIsInDegreesPerSecond) {
+  // Stanford arm (RRPRRR), position task: the rad/s projection, converted, is the deg/s one.
+  const std::string arm = moro::test::robot("stanford_arm.yaml");
+  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.2, 0.7, 0.5, -0.4, 0.9, 0.3).finished();
+  const Eigen::VectorXd qd = (Eigen::VectorXd(6) << 0.5, -1, 0.3, 2, 1, -0.5).finished();
+  Eigen::VectorXd unit = Eigen::VectorXd::Constant(6, 180 / M_PI);
+  unit(2) = 1;  // joint 3 is prismatic: never converted
+  auto list = [](const Eigen::VectorXd& v) {
+    std::string s;
+    for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v(i));
+    return s;
+  };
+  const Eigen::VectorXd q_deg = q.cwiseProduct(unit), qd_deg = qd.cwiseProduct(unit);
+  const json rad = one(run_cli({"nullspace", arm, "--task=position", "--format=json",
+                                "--q=" + list(q), "--project=" + list(qd)}));
+  const json deg = one(run_cli({"nullspace", arm, "--task=position", "--format=json", "--deg",
+                                "--q=" + list(q_deg), "--project=" + list(qd_deg)}));
+  EXPECT_LT((vec(deg["projection"]) - vec(rad["projection"]).cwiseProduct(unit)).norm(), 1e-6);
+  EXPECT_LT((vec(deg["qd"]) - qd_deg).norm(), 1e-5);  // echoed as given (6 decimals)
+}
+
 TEST(NullspaceCli, SevenJointArmBasisAndProjection) {
   const std::string arm = moro::test::robot("kuka_lwr4.yaml");
   const std::string q = "--q=0.1,0.5,-0.3,1.2,0.4,-0.8,0.3";

@@ -150,6 +150,7 @@ TEST(BadInput, ConfigurationsOnStdinAreExit4NamingTheLine) {
       {{"jacobian", k2R}, "{\"q\": [NaN, 0]}\n", 4, {"stdin:1:", "JSON"}},
       {{"jacobian", k2R}, "{\"q\": [\"1\", 0]}\n", 4, {"stdin:1:", "\"1\""}},
       {{"jacobian", k2R}, "{\"x\": [1, 0]}\n", 4, {"stdin:1:", "\"q\""}},
+      {{"jacobian", k2R}, "{\"q\": [1, 0], \"q\": [2, 0]}\n", 4, {"stdin:1:", "one \"q\""}},
       {{"jacobian", k2R}, "[1, 0\n", 4, {"stdin:1:", "]"}},
       {{"jacobian", k2R}, "[1 0]\n", 4, {"stdin:1:", "','"}},
       {{"jacobian", k2R}, "1,,0\n", 4, {"stdin:1:", "empty"}},
