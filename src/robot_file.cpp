@@ -340,13 +340,13 @@ Robot parse_robot(const std::string& text, const std::string& source) {
     throw RobotFileError(source + ": invalid YAML: nested more than " + std::to_string(e.depth()) +
                          " levels deep");
   } catch (const YAML::Exception& e) {
-    throw RobotFileError(place(source, e.mark) + ": invalid YAML: " + e.msg);
+    throw RobotFileError(place(source, e.mark) + ": invalid YAML: " + one_line(e.msg));
   }
   try {
     return Loader(source).load(root);
   } catch (const YAML::Exception& e) {
     // Defensive: any yaml-cpp conversion error still names the place.
-    throw RobotFileError(place(source, e.mark) + ": " + e.msg);
+    throw RobotFileError(place(source, e.mark) + ": " + one_line(e.msg));
   }
 }
 

@@ -30,17 +30,17 @@ inline Eigen::Matrix4d Tx(double a) {
   return M;
 }
 
-// World pose of frame {k} (k = 0..n): base * A_1 ... A_k, A_i = Rz(theta_i) Tz(d_i) Tx(a_i)
-// Rx(alpha_i).
+// DH transform of row i (1-based): A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
+inline Eigen::Matrix4d reference_A(const Robot& robot, int i, double q_i) {
+  const DHJoint& j = robot.joint(i);
+  const bool rev = j.type == JointType::Revolute;
+  return Rz(rev ? q_i + j.theta : j.theta) * Tz(rev ? j.d : q_i + j.d) * Tx(j.a) * Rx(j.alpha);
+}
+
+// World pose of frame {k} (k = 0..n): base * A_1 ... A_k.
 inline Eigen::Matrix4d reference_T_wk(const Robot& robot, const Eigen::VectorXd& q, int k) {
   Eigen::Matrix4d T = robot.base().matrix();
-  for (int i = 1; i <= k; ++i) {
-    const DHJoint& j = robot.joint(i);
-    const bool rev = j.type == JointType::Revolute;
-    const double theta = rev ? q(i - 1) + j.theta : j.theta;
-    const double d = rev ? j.d : q(i - 1) + j.d;
-    T = T * Rz(theta) * Tz(d) * Tx(j.a) * Rx(j.alpha);
-  }
+  for (int i = 1; i <= k; ++i) T = T * reference_A(robot, i, q(i - 1));
   return T;
 }
 

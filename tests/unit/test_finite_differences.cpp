@@ -29,6 +29,11 @@ TEST(FiniteDifferences, ForwardPassEqualsProductOfDHMatrices) {
       EXPECT_EQ(f.z(k), P.R.col(2));
       EXPECT_EQ(f.r_o(k), P.p);
     }
+    for (int i = 1; i <= robot.dof(); ++i) {
+      const Eigen::Matrix4d A = reference_A(robot, i, q(i - 1));
+      EXPECT_LT((moro::dh_transform(robot, i, q(i - 1)) - A).cwiseAbs().maxCoeff(), 1e-14 * scale)
+          << "robot " << r << " row " << i;
+    }
     const Eigen::Matrix4d T_tool = reference_T_tool(robot, q);
     EXPECT_LT((f.T_tool().matrix() - T_tool).cwiseAbs().maxCoeff(), 1e-13 * scale) << "robot " << r;
   }

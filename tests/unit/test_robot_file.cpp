@@ -90,6 +90,10 @@ TEST(RobotFile, DuplicateKeysAreRejected) {
 }
 
 TEST(RobotFile, InvalidYaml) {
+  // yaml-cpp quotes the offending character; the message stays one line (found by libFuzzer).
+  expect_error(std::string("name: \"\\\x01\"\n"), "r.yaml:1:", "invalid YAML: unknown escape character: \\x01");
+  expect_error(std::string("\n\n\x08\n\nA1\n\n") + std::string(1, '\0') + "\n",
+               "r.yaml:", "invalid YAML: unknown escape character: \\n");
   expect_error("joints:\n  - type: r: x\n", "r.yaml:2:12: ", "invalid YAML: illegal map value");
   expect_error("joints:\n\t- type: r\n", "r.yaml:2:2: ", "invalid YAML");
   expect_error("joints: *nope\n",
