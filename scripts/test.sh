@@ -11,7 +11,9 @@ cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
 
 if [[ "${1:-}" != "--no-sanitize" ]]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DMORO_SANITIZE=ON >/dev/null
+  # -O1: Eigen at -O0 makes the sanitized suite several times slower for no extra checking.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+    -DMORO_SANITIZE=ON >/dev/null
   cmake --build build-asan -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs"
