@@ -141,7 +141,8 @@ std::string RankMax::method() const {
      << (evaluated == 1 ? "" : "s") << " within the "
      << "joint limits (seed " << seed << ", at most " << samples << ", stopping at min(m,n)); "
      << "sigma counts above " << relative_tolerance
-     << " * max(sigma_max, largest column norm of J)";
+     << " * sigma_max once the linear and angular rows are divided by the largest linear and "
+        "angular column norms of J";
   return os.str();
 }
 
@@ -163,12 +164,24 @@ RankMax estimate_rank_max(const Robot& robot, const Task& task, const Target& ta
     forward(robot, random_configuration(robot, rng), frames);
     jacobian(robot, frames, target, J);
     task_jacobian(J, task, Jt);
+    // Rank does not change under row scaling, so the linear rows are divided by the largest
+    // linear column norm of the full J and the angular rows by the largest angular one: the
+    // threshold is then free of the length unit (links of 1e-11 m count as well as of 1 m). The
+    // scales include the rows the task leaves out, so that a task made only of rows that vanish
+    // in exact arithmetic (wz of an arm whose axes are all horizontal) keeps its round-off small
+    // relative to 1 instead of being measured against itself.
+    double lin = 0, ang = 0;
+    for (Eigen::Index c = 0; c < J.cols(); ++c) {
+      lin = std::max(lin, J.col(c).head<3>().stableNorm());
+      ang = std::max(ang, J.col(c).tail<3>().stableNorm());
+    }
+    for (int r = 0; r < task.size(); ++r) {
+      const double scale = task.rows[static_cast<size_t>(r)] < 3 ? lin : ang;
+      if (scale > 0) Jt.row(r) /= scale;
+    }
     svd.compute(Jt);
     const Eigen::VectorXd& sv = svd.singularValues();
-    // The scale includes the rows the task leaves out: a task made only of rows that vanish in
-    // exact arithmetic (wz of an arm whose axes are all horizontal) has a sigma_max that is
-    // itself round-off, and must not count relative to itself.
-    const double scale = std::max(sv.size() ? sv(0) : 0.0, J.colwise().norm().maxCoeff());
+    const double scale = std::max(sv.size() ? sv(0) : 0.0, 1.0);
     int r = 0;
     for (Eigen::Index i = 0; i < sv.size(); ++i)
       if (sv(i) > out.relative_tolerance * scale) ++r;

@@ -8,11 +8,18 @@ namespace moro {
 namespace {
 constexpr double kRigidTol = 1e-9;
 
-std::string joint_label(size_t row) { return "joint " + std::to_string(row + 1); }
+std::string joint_label(size_t row) {
+  return "joint " + std::to_string(row + 1);
+}
+
+// Lengths and angles beyond 1e100 can only be typos, and bounding them keeps every frame
+// origin and Jacobian entry finite (no overflow to inf in forward() or the SVDs).
+constexpr double kMaxMagnitude = 1e100;
 
 void check_finite(double v, size_t row, const char* field) {
-  if (!std::isfinite(v))
-    throw std::invalid_argument(joint_label(row) + " " + field + ": expected a finite number, got " +
+  if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude)
+    throw std::invalid_argument(joint_label(row) + " " + field +
+                                ": expected a finite number of magnitude <= 1e100, got " +
                                 std::to_string(v));
 }
 }  // namespace
@@ -34,18 +41,22 @@ void exact_sincos(double x, double& s, double& c) {
 }
 
 void check_rigid(const Eigen::Matrix4d& T, const std::string& what) {
-  if (!T.allFinite()) throw std::invalid_argument(what + ": expected finite entries, got NaN or inf");
+  if (!T.allFinite())
+    throw std::invalid_argument(what + ": expected finite entries, got NaN or inf");
   const Eigen::RowVector4d last = T.row(3);
   if (last != Eigen::RowVector4d(0, 0, 0, 1))
     throw std::invalid_argument(what + ": expected last row [0, 0, 0, 1], got [" +
                                 std::to_string(last(0)) + ", " + std::to_string(last(1)) + ", " +
                                 std::to_string(last(2)) + ", " + std::to_string(last(3)) + "]");
+  if (T.topRightCorner<3, 1>().cwiseAbs().maxCoeff() > kMaxMagnitude)
+    throw std::invalid_argument(what + ": expected a translation of magnitude <= 1e100, got " +
+                                std::to_string(T.topRightCorner<3, 1>().cwiseAbs().maxCoeff()));
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > kRigidTol)
-    throw std::invalid_argument(what + ": expected an orthonormal rotation (|R^T R - I| <= 1e-9), got " +
-                                "an error of " + std::to_string(err) +
-                                " (write entries such as sqrt(2)/2 in full, or use {xyz, rpy})");
+    throw std::invalid_argument(
+        what + ": expected an orthonormal rotation (|R^T R - I| <= 1e-9), got " + "an error of " +
+        std::to_string(err) + " (write entries such as sqrt(2)/2 in full, or use {xyz, rpy})");
   const double det = R.determinant();
   if (det < 0)
     throw std::invalid_argument(what + ": expected a rotation with determinant +1, got " +

@@ -9,8 +9,6 @@
 
 namespace moro::cli {
 
-std::vector<std::string> row_labels() { return {"vx", "vy", "vz", "wx", "wy", "wz"}; }
-
 void add_jacobian(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<CommonOptions>();
   CLI::App* sub = app.add_subcommand(

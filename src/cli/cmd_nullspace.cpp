@@ -12,9 +12,6 @@
 
 namespace moro::cli {
 
-std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
-                       const std::string& rank_max_method, int p);
-
 namespace {
 struct NullOptions {
   CommonOptions common;

@@ -9,8 +9,6 @@
 
 namespace moro::cli {
 
-std::vector<std::string> row_labels();
-
 namespace {
 struct PointOptions {
   CommonOptions common;

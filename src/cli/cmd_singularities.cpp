@@ -2,6 +2,7 @@
 // joint space for the arm's singular families (--search). See docs/singularities.md.
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -200,8 +201,10 @@ std::string family_table(const Robot& robot, const SingularFamily& f, const std:
 void run_search(const SingularityCliOptions& o) {
   if (!o.common.q.empty())
     throw UsageError("--search: expected no --q (the search picks configurations)");
-  if (o.samples < 1)
-    throw UsageError("--samples: expected a positive number, got " + std::to_string(o.samples));
+  // A bound, so that a typo cannot start a search of hours (200 starts take well under 1 s).
+  if (o.samples < 1 || o.samples > 1000000)
+    throw UsageError("--samples: expected a number in 1..1000000, got " +
+                     std::to_string(o.samples));
   const Robot robot = load(o.common);
   SearchOptions so;
   so.singularity = singularity_options(robot, o);
@@ -292,9 +295,12 @@ void add_singularities(CLI::App& app, Registry& registry) {
   sub->add_option("--seed", o->seed, "--search: seed of the starts (0 .. 2^64-1)")
       ->check(CLI::Validator(
           [](std::string& v) {
-            return v.find_first_not_of("0123456789") == std::string::npos && !v.empty()
+            std::uint64_t seed = 0;
+            const auto res = std::from_chars(v.data(), v.data() + v.size(), seed);
+            return res.ec == std::errc() && res.ptr == v.data() + v.size()
                        ? std::string()
-                       : "expected a non-negative integer, got '" + v.substr(0, 40) + "'";
+                       : "expected an integer in 0..18446744073709551615, got '" + v.substr(0, 40) +
+                             "'";
           },
           "UINT"))
       ->capture_default_str();

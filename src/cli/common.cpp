@@ -254,6 +254,13 @@ void for_each_configuration(const CommonOptions& o, const Robot& robot, Output& 
   const int n = robot.dof();
   Configuration c;
   auto run = [&]() {
+    for (Eigen::Index i = 0; i < c.given.size(); ++i)
+      if (std::abs(c.given(i)) > 1e100) {  // as the robot's lengths: keeps every result finite
+        out.flush();
+        throw ConfigError((c.line ? "stdin:" + std::to_string(c.line) : std::string("--q")) +
+                          ": expected joint values of magnitude <= 1e100, got q" +
+                          std::to_string(i + 1) + " = " + std::to_string(c.given(i)));
+      }
     to_radians(robot, o.deg, c);
     try {
       fn(c);

@@ -15,7 +15,8 @@ namespace {
 int fail(int code, const std::string& message) {
   std::string line = message.size() > 1000 ? message.substr(0, 1000) + "..." : message;
   for (char& ch : line)
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ch == '\n' || ch == '\t' ? ' ' : '?';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+      ch = ch == '\n' || ch == '\t' ? ' ' : '?';
   std::fflush(stdout);
   std::fprintf(stderr, "moro-cli: error: %s\n", line.c_str());
   return code;
@@ -36,6 +37,21 @@ std::string subcommand_problem(int argc, char** argv, const moro::cli::Registry&
   return "unknown subcommand '" + first + "'; expected one of " + names;
 }
 }  // namespace
+
+// CLI11 takes "--tol= --format=json" as --tol with the value "--format=json", and "--q=" as an
+// empty value; neither is what the user meant, for any option.
+void check_option_values(const CLI::App& sub) {
+  for (const CLI::Option* opt : sub.get_options()) {
+    if (opt->get_positional() || opt->get_type_size() == 0) continue;
+    for (const std::string& v : opt->results()) {
+      if (v.empty())
+        throw moro::cli::UsageError(opt->get_name() + ": expected a value, got an empty one");
+      if (v.rfind("--", 0) == 0)
+        throw moro::cli::UsageError(opt->get_name() + ": expected a value, got the option '" +
+                                    v.substr(0, 40) + "'");
+    }
+  }
+}
 
 int main(int argc, char** argv) {
   using namespace moro::cli;
@@ -74,7 +90,10 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Command& c : registry)
-      if (c.app->parsed()) c.run();
+      if (c.app->parsed()) {
+        check_option_values(*c.app);
+        c.run();
+      }
   } catch (const moro::RobotFileError& e) {
     return fail(3, e.what());
   } catch (const ConfigError& e) {

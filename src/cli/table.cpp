@@ -70,4 +70,6 @@ std::vector<std::string> joint_labels(int n) {
   return out;
 }
 
+std::vector<std::string> row_labels() { return {"vx", "vy", "vz", "wx", "wy", "wz"}; }
+
 }  // namespace moro::cli

@@ -24,4 +24,7 @@ std::string format_vector(const Eigen::Ref<const Eigen::VectorXd>& v, int precis
 // q1..qn, or the names given.
 std::vector<std::string> joint_labels(int n);
 
+// vx, vy, vz, wx, wy, wz: the rows of a full Jacobian.
+std::vector<std::string> row_labels();
+
 }  // namespace moro::cli

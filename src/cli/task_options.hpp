@@ -53,4 +53,9 @@ inline void append_fields(std::string& record, const std::string& fields) {
 // JSON fields naming the target: "target": "tool", or "target": "point", "link", "point".
 void write_target(JsonWriter& w, const Target& t);
 
+// The rank part of a table record (singular values, rank, rank_max, condition, ...), shared by
+// rank and nullspace; defined in cmd_rank.cpp.
+std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
+                       const std::string& rank_max_method, int p);
+
 }  // namespace moro::cli

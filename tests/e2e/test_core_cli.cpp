@@ -266,14 +266,23 @@ TEST(CoreCli, JsonLinesOneCompactObjectPerConfiguration) {
   }
 }
 
-TEST(CoreCli, OverflowingResultsPrintAsNull) {
-  // Two prismatic joints along z: p_z = q1 + q2 overflows to infinity for q near DBL_MAX.
+TEST(CoreCli, MagnitudesThatWouldOverflowAreRejected) {
+  // Two prismatic joints along z: p_z = q1 + q2 would overflow to infinity near DBL_MAX, and an
+  // SVD of an infinite Jacobian is garbage; such values are refused up front instead.
   const std::string file = temp_file("joints:\n  - {type: prismatic}\n  - {type: prismatic}\n");
-  const auto r = run_cli({"fk", file, "--q=1.5e308,1.5e308", "--format=json"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const json j = json::parse(r.out);
-  EXPECT_TRUE(j.at("position")[2].is_null()) << r.out;
-  EXPECT_TRUE(j.at("T")[2][3].is_null()) << r.out;
+  const auto q = run_cli({"fk", file, "--q=1.5e308,1.5e308", "--format=json"});
+  EXPECT_EQ(q.exit_code, 4) << q.err;
+  EXPECT_TRUE(q.out.empty());
+  EXPECT_NE(q.err.find("--q: expected joint values of magnitude <= 1e100"), std::string::npos)
+      << q.err;
+  const auto in = run_cli({"rank", file, "--format=json"}, "0 0\n1e150 0\n");
+  EXPECT_EQ(in.exit_code, 4) << in.err;
+  EXPECT_EQ(std::count(in.out.begin(), in.out.end(), '\n'), 1) << in.out;  // the first record
+  EXPECT_NE(in.err.find("stdin:2:"), std::string::npos) << in.err;
+  const std::string huge = temp_file("joints:\n  - {type: revolute, a: 1e308}\n");
+  const auto f = run_cli({"rank", huge, "--q=0"});
+  EXPECT_EQ(f.exit_code, 3) << f.err;
+  EXPECT_NE(f.err.find("1e100"), std::string::npos) << f.err;
 }
 
 TEST(CoreCli, JacobianTableForPeople) {

@@ -282,3 +282,37 @@ TEST(LostDirections, Planar3RCannotMoveInVz) {
 }
 
 }  // namespace
+
+namespace {
+// Puma 560-like table (Corke's classic DH) with every length multiplied by `s`.
+Robot scaled_puma(double s) {
+  std::vector<DHJoint> j(6);
+  const double alpha[6] = {M_PI / 2, 0, -M_PI / 2, M_PI / 2, -M_PI / 2, 0};
+  for (int i = 0; i < 6; ++i) j[static_cast<size_t>(i)].alpha = alpha[i];
+  j[1].a = 0.4318 * s;
+  j[2].a = 0.0203 * s;
+  j[2].d = 0.15005 * s;
+  j[3].d = 0.4318 * s;
+  return Robot(j, "puma-scaled");
+}
+}  // namespace
+
+TEST(RankMax, IndependentOfTheLengthUnit) {
+  // Row scaling does not change rank: a Puma measured in any unit has the same generic ranks
+  // (6 for the full task, 3 for position and for orientation, 2 for vx,vy).
+  const std::pair<const char*, int> tasks[] = {
+      {"full", 6}, {"position", 3}, {"orientation", 3}, {"vx,vy", 2}, {"vz,wx", 2}};
+  for (double s : {1e-11, 1e-6, 1e-3, 1.0, 1e3, 1e6, 1e11})
+    for (const auto& [task, expected] : tasks)
+      EXPECT_EQ(
+          moro::estimate_rank_max(scaled_puma(s), moro::parse_task(task), moro::Target::tool())
+              .rank_max,
+          expected)
+          << "scale " << s << " task " << task;
+  // The 2R arm with 1e-11 links moves in the plane all the same.
+  DHJoint a;
+  a.a = 1e-11;
+  EXPECT_EQ(moro::estimate_rank_max(Robot({a, a}), moro::parse_task("vx,vy"), moro::Target::tool())
+                .rank_max,
+            2);
+}
