@@ -52,10 +52,7 @@ void add_nullspace(CLI::App& app, Registry& registry) {
            qd = parse_vector_option(o->project, "--project", n, "joint rates");
          // With --deg, QD and its projection are in deg/s for revolute joints; the projector
          // works in rad/s, so that mixed revolute/prismatic arms keep the metric of J.
-         Eigen::VectorXd rate_unit = Eigen::VectorXd::Ones(n);
-         if (o->common.deg)
-           for (int i = 1; i <= n; ++i)
-             if (robot.is_revolute(i)) rate_unit(i - 1) = M_PI / 180.0;
+         const Eigen::VectorXd rate_unit = joint_unit(robot, o->common.deg);
          auto projection = [&](const NullSpace& ns) -> Eigen::VectorXd {
            return project_onto_null_space(ns, qd->cwiseProduct(rate_unit)).cwiseQuotient(rate_unit);
          };

@@ -129,10 +129,7 @@ void add_velocity_ik(CLI::App& app, Registry& registry) {
          opt.rank_max = rm.rank_max;
          const std::vector<std::string> names = task.names();
          // Joint rates come out in rad/s, or deg/s for revolute joints with --deg.
-         Eigen::VectorXd scale = Eigen::VectorXd::Ones(n);
-         if (o->common.deg)
-           for (int i = 1; i <= n; ++i)
-             if (robot.is_revolute(i)) scale(i - 1) = 180.0 / M_PI;
+         const Eigen::VectorXd scale = joint_unit(robot, o->common.deg).cwiseInverse();
          if (o->common.deg && opt.limits) {
            opt.limits->lo = opt.limits->lo.cwiseQuotient(scale);
            opt.limits->hi = opt.limits->hi.cwiseQuotient(scale);

@@ -172,6 +172,14 @@ std::string parse_configuration(const char* begin, const char* end, int n,
   return "";
 }
 
+Eigen::VectorXd joint_unit(const Robot& robot, bool deg) {
+  Eigen::VectorXd unit = Eigen::VectorXd::Ones(robot.dof());
+  if (deg)
+    for (int i = 1; i <= robot.dof(); ++i)
+      if (robot.is_revolute(i)) unit(i - 1) = M_PI / 180.0;
+  return unit;
+}
+
 void to_radians(const Robot& robot, bool deg, Configuration& c) {
   c.q = c.given;
   if (!deg) return;

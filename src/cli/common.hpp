@@ -49,6 +49,10 @@ struct Configuration {
 std::string parse_configuration(const char* begin, const char* end, int n,
                                 std::vector<double>& out);
 
+// Radians (or length units) per unit of a user-given joint value or rate: pi/180 for revolute
+// joints with --deg, else 1 (n values). Multiply to get rad(/s); divide to echo in deg(/s).
+Eigen::VectorXd joint_unit(const Robot& robot, bool deg);
+
 // Converts given values to radians (revolute joints) when `deg`; checks finiteness.
 void to_radians(const Robot& robot, bool deg, Configuration& c);
 
