@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages moro-cli builds and tests with; installs only what is missing.
-# Usage: scripts/install-deps.sh [--bench]   (--bench adds Google Benchmark and Orocos KDL)
+# Usage: scripts/install-deps.sh [--bench]   (--bench adds Google Benchmark, hyperfine, time)
+# Orocos KDL is always installed: the test suite uses it as an independent oracle.
 set -euo pipefail
 pkgs=(build-essential cmake libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
-      libmuparser-dev libgtest-dev libdragonbox-dev)
-if [[ "${1:-}" == "--bench" ]]; then pkgs+=(libbenchmark-dev liborocos-kdl-dev hyperfine time); fi
+      libmuparser-dev libgtest-dev libdragonbox-dev liborocos-kdl-dev)
+if [[ "${1:-}" == "--bench" ]]; then pkgs+=(libbenchmark-dev hyperfine time); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
