@@ -13,10 +13,7 @@
 namespace moro::cli {
 
 namespace {
-struct NullOptions {
-  CommonOptions common;
-  TargetOptions target;
-  TaskOptions task;
+struct NullOptions : AnalysisOptions {
   std::string project;
 };
 }  // namespace
@@ -25,10 +22,8 @@ void add_nullspace(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<NullOptions>();
   CLI::App* sub = app.add_subcommand(
       "nullspace", "orthonormal basis of the null space of a task Jacobian (n - rank vectors)");
-  add_common_options(sub, o->common);
-  add_task_option(sub, o->task);
+  add_analysis_options(sub, *o);
   add_tol_option(sub, o->task);
-  add_target_options(sub, o->target);
   sub->add_option("--project", o->project,
                   "joint velocity QD (n rates): also give its null-space component "
                   "(I - J^+ J) QD as `projection` (deg/s for revolute joints with --deg)");

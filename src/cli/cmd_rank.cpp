@@ -13,10 +13,7 @@
 namespace moro::cli {
 
 namespace {
-struct RankOptions {
-  CommonOptions common;
-  TargetOptions target;
-  TaskOptions task;
+struct RankOptions : AnalysisOptions {
   bool directions = false;
 };
 
@@ -52,10 +49,8 @@ void add_rank(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<RankOptions>();
   CLI::App* sub = app.add_subcommand(
       "rank", "singular values, rank, rank_max, condition and manipulability of a task Jacobian");
-  add_common_options(sub, o->common);
-  add_task_option(sub, o->task);
+  add_analysis_options(sub, *o);
   add_tol_option(sub, o->task);
-  add_target_options(sub, o->target);
   sub->add_flag("--lost-directions", o->directions,
                 "JSON: add lost_directions, the m - rank task-space unit vectors the arm cannot "
                 "move in at q (tables always show them)");

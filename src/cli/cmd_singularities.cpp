@@ -18,10 +18,7 @@
 namespace moro::cli {
 namespace {
 
-struct SingularityCliOptions {
-  CommonOptions common;
-  TargetOptions target;
-  TaskOptions task;
+struct SingularityCliOptions : AnalysisOptions {
   bool search = false;
   int samples = 200;
   std::uint64_t seed = 1;
@@ -283,9 +280,7 @@ void add_singularities(CLI::App& app, Registry& registry) {
   CLI::App* sub = app.add_subcommand(
       "singularities",
       "check configurations for singularity, or --search the arm's singular families");
-  add_common_options(sub, o->common);
-  add_target_options(sub, o->target);
-  add_task_option(sub, o->task);
+  add_analysis_options(sub, *o);
   sub->add_option("--tol", o->task.tol,
                   "absolute tolerance: sigma <= TOL counts as zero (default 1e-10 * sigma_max)");
   sub->add_flag("--search", o->search,

@@ -13,10 +13,7 @@
 namespace moro::cli {
 
 namespace {
-struct VelocityOptions {
-  CommonOptions common;
-  TargetOptions target;
-  TaskOptions task;
+struct VelocityOptions : AnalysisOptions {
   std::string qd;
 };
 }  // namespace
@@ -25,9 +22,7 @@ void add_velocity(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<VelocityOptions>();
   CLI::App* sub = app.add_subcommand(
       "velocity", "task velocity J qd (v of the tool origin or a point, w of its link)");
-  add_common_options(sub, o->common);
-  add_task_option(sub, o->task);
-  add_target_options(sub, o->target);
+  add_analysis_options(sub, *o);
   sub->add_option("--qd", o->qd,
                   "joint velocity, n comma-separated rates (rad/s revolute, length/s prismatic; "
                   "deg/s with --deg); the same for every configuration")

@@ -15,10 +15,8 @@
 namespace moro::cli {
 
 namespace {
-struct IkOptions {
-  CommonOptions common;
-  TargetOptions target;
-  TaskOptions task;  // task.tol is the singular-value threshold, given as --sv-tol
+struct IkOptions : AnalysisOptions {
+  // task.tol is the singular-value threshold, given as --sv-tol
   std::string v;
   std::string damping;
   std::string limits;
@@ -82,9 +80,7 @@ void add_velocity_ik(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<IkOptions>();
   CLI::App* sub = app.add_subcommand(
       "velocity-ik", "joint velocity for a desired task velocity (pseudo-inverse or damped LS)");
-  add_common_options(sub, o->common);
-  add_task_option(sub, o->task);
-  add_target_options(sub, o->target);
+  add_analysis_options(sub, *o);
   sub->add_option("--v", o->v,
                   "desired task velocity, m comma-separated values in --task row order "
                   "(length/s, rad/s); the same for every configuration")

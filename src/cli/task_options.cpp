@@ -84,4 +84,10 @@ void write_target(JsonWriter& w, const Target& t) {
   w.key("target").value("point").key("link").value(t.link).key("point").vector(t.point);
 }
 
+void add_analysis_options(CLI::App* sub, AnalysisOptions& o) {
+  add_common_options(sub, o.common);
+  add_task_option(sub, o.task);
+  add_target_options(sub, o.target);
+}
+
 }  // namespace moro::cli

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "common.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
@@ -18,6 +19,17 @@ struct TaskOptions {
   std::string task = "full";
   std::string tol;  // empty: the default max(m,n)*eps*sigma_max
 };
+
+// What every task-Jacobian command (rank, nullspace, velocity, velocity-ik, singularities) takes:
+// the common options, --task, and the point target (--link/--point or --com).
+struct AnalysisOptions {
+  CommonOptions common;
+  TargetOptions target;
+  TaskOptions task;
+};
+// Adds ROBOT, --q and the common options, --task and the target options (not --tol: its meaning
+// differs between commands).
+void add_analysis_options(CLI::App* sub, AnalysisOptions& o);
 
 // Adds --task (and, with_tol, --tol as the singular-value tolerance) to a subcommand.
 void add_task_option(CLI::App* sub, TaskOptions& t);

@@ -18,6 +18,18 @@
 namespace moro::test {
 
 namespace {
+// In the forked child: replaces it with MORO_CLI args (exit 127 if that fails).
+[[noreturn]] void exec_cli(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string exe = MORO_CLI;
+  argv.push_back(exe.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(exe.c_str(), argv.data());
+  _exit(127);
+}
+
 std::vector<std::string>& temp_files() {
   static std::vector<std::string> files;
   static bool registered = [] {
@@ -43,14 +55,7 @@ CliResult run_cli(const std::vector<std::string>& args, const std::string& input
     dup2(err_pipe[1], 2);
     for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]})
       close(fd);
-    std::vector<char*> argv;
-    std::string exe = MORO_CLI;
-    argv.push_back(exe.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
+    exec_cli(args);
   }
   close(in_pipe[0]);
   close(out_pipe[1]);
@@ -125,14 +130,7 @@ CliResult run_cli_tty(const std::vector<std::string>& args, double timeout_s) {
     dup2(out_pipe[1], 1);
     dup2(err_pipe[1], 2);
     for (int fd : {master, slave, out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) close(fd);
-    std::vector<char*> argv;
-    std::string exe = MORO_CLI;
-    argv.push_back(exe.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
+    exec_cli(args);
   }
   close(slave);
   close(out_pipe[1]);
