@@ -138,57 +138,10 @@ Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng) {
 std::string RankMax::method() const {
   std::ostringstream os;
   os << "sampled: largest rank at " << evaluated << " seeded random configuration"
-     << (evaluated == 1 ? "" : "s") << " within the "
-     << "joint limits (seed " << seed << ", at most " << samples << ", stopping at min(m,n)); "
-     << "sigma counts above " << relative_tolerance
-     << " * sigma_max once the linear and angular rows are divided by the largest linear and "
-        "angular column norms of J";
+     << (evaluated == 1 ? "" : "s") << " within the joint limits (seed " << seed << ", at most "
+     << samples << "), sigma counted above " << relative_tolerance
+     << " * the task's scale S (docs/analysis.md)";
   return os.str();
-}
-
-RankMax estimate_rank_max(const Robot& robot, const Task& task, const Target& target, int samples,
-                          std::uint64_t seed) {
-  RankMax out;
-  out.samples = samples;
-  out.seed = seed;
-  // Generic sigmas of real arms sit far above 1e-10 sigma_max; round-off of a true zero (a row
-  // or a combination of rows that vanishes in exact arithmetic) sits near 1e-16 sigma_max.
-  out.relative_tolerance = 1e-10;
-  std::mt19937_64 rng(seed);
-  Frames frames(robot.dof());
-  Jacobian J(6, robot.dof());
-  Eigen::MatrixXd Jt;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(task.size(), robot.dof());
-  const int cap = std::min(task.size(), robot.dof());
-  for (int s = 0; s < samples && out.rank_max < cap; ++s) {
-    forward(robot, random_configuration(robot, rng), frames);
-    jacobian(robot, frames, target, J);
-    task_jacobian(J, task, Jt);
-    // Rank does not change under row scaling, so the linear rows are divided by the largest
-    // linear column norm of the full J and the angular rows by the largest angular one: the
-    // threshold is then free of the length unit (links of 1e-11 m count as well as of 1 m). The
-    // scales include the rows the task leaves out, so that a task made only of rows that vanish
-    // in exact arithmetic (wz of an arm whose axes are all horizontal) keeps its round-off small
-    // relative to 1 instead of being measured against itself.
-    double lin = 0, ang = 0;
-    for (Eigen::Index c = 0; c < J.cols(); ++c) {
-      lin = std::max(lin, J.col(c).head<3>().stableNorm());
-      ang = std::max(ang, J.col(c).tail<3>().stableNorm());
-    }
-    for (int r = 0; r < task.size(); ++r) {
-      const double scale = task.rows[static_cast<size_t>(r)] < 3 ? lin : ang;
-      if (scale > 0) Jt.row(r) /= scale;
-    }
-    svd.compute(Jt);
-    const Eigen::VectorXd& sv = svd.singularValues();
-    const double scale = std::max(sv.size() ? sv(0) : 0.0, 1.0);
-    int r = 0;
-    for (Eigen::Index i = 0; i < sv.size(); ++i)
-      if (sv(i) > out.relative_tolerance * scale) ++r;
-    out.rank_max = std::max(out.rank_max, r);
-    out.evaluated = s + 1;
-  }
-  return out;
 }
 
 void fix_signs(Eigen::MatrixXd& vectors) {

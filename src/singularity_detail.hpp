@@ -10,54 +10,60 @@
 
 #include "moro/kinematics.hpp"
 #include "moro/singularities.hpp"
+#include "moro/task_analysis.hpp"
 
 namespace moro::detail {
 
-// Evaluates the task Jacobian and its singular values at configurations of one robot.
+// Evaluates the decision matrix of the task analysis (the task Jacobian, with angular rows scaled
+// by L for a mixed task under the default tolerance) and its singular values at configurations
+// of one robot. Every decision (rank, level) is the TaskAnalysis one.
 class Evaluator {
  public:
   Evaluator(const Robot& robot, const SingularityOptions& opts, int rank_max);
 
-  const Robot& robot() const { return robot_; }
-  int m() const { return opts_.task.size(); }
-  int n() const { return robot_.dof(); }
-  int rank_max() const { return rank_max_; }
+  const Robot& robot() const { return analysis_.robot(); }
+  int m() const { return analysis_.m(); }
+  int n() const { return analysis_.n(); }
+  int rank_max() const { return analysis_.rank_max(); }
   const SingularityOptions& options() const { return opts_; }
+  TaskAnalysis& analysis() { return analysis_; }
 
-  // Jt (m x n) at q.
+  // The decision matrix (m x n) at q.
   const Eigen::MatrixXd& task_J(const Eigen::VectorXd& q);
-  // Singular values at q, descending (min(m, n)).
+  // Its singular values at q, descending (min(m, n)).
   const Eigen::VectorXd& sigmas(const Eigen::VectorXd& q);
-  // The absolute tolerance for these singular values: --tol, else relative * sigma_max.
+  // The absolute tolerance of the analysis (constant per run; the argument is not used).
   double tolerance(const Eigen::VectorXd& sv) const;
   // Rank as the contract counts it (sigma > tolerance, capped at rank_max).
   int rank(const Eigen::VectorXd& sv) const;
   int rank_at(const Eigen::VectorXd& q) { return rank(sigmas(q)); }
   // sigma_{k+1} / tolerance at q: <= 1 means rank <= k (k < min(m, n)); large means rank > k.
   double level(const Eigen::VectorXd& q, int k);
+  // sigma_{k+1} / S at q (S the task's scale): the unit-free distance that the search minimises.
+  double relative_sigma(const Eigen::VectorXd& q, int k);
 
   // The range searched for joint j (1-based) and whether it wraps around (a revolute joint
   // without limits: (-pi, pi]).
   Limits range(int j) const { return ranges_[static_cast<size_t>(j - 1)]; }
   bool wraps(int j) const { return wraps_[static_cast<size_t>(j - 1)]; }
+  // The unit steps of joint j are measured in: 1 rad for a revolute joint, range / 2pi for a
+  // prismatic one (so that "0.1" means as much motion for both).
+  double unit(int j) const { return units_[static_cast<size_t>(j - 1)]; }
   // Wraps or clamps q_j into its range.
   double normalise(int j, double x) const;
 
-  // Gauss-Newton on the entries of U2^T Jt V2 (U2, V2: singular vectors beyond index k), which
+  // Gauss-Newton on the entries of U2^T Jd V2 (U2, V2: singular vectors beyond index k), which
   // vanish exactly when rank <= k, moving only the joints with free[j-1]. Returns the final
-  // sigma_{k+1} relative to sigma_max (q is updated to the best point reached).
+  // sigma_{k+1} / S (q is updated to the best point reached).
   double project(Eigen::VectorXd& q, int k, const std::vector<bool>& free, int max_iter = 60);
 
  private:
-  const Robot& robot_;
   SingularityOptions opts_;
-  int rank_max_;
+  TaskAnalysis analysis_;
   std::vector<Limits> ranges_;
   std::vector<bool> wraps_;
-  Frames frames_;
-  Jacobian J_;
-  Eigen::MatrixXd Jt_, Jp_, Jm_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_values_;
+  std::vector<double> units_;
+  Eigen::MatrixXd Jd_, Jp_, Jm_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_vectors_;
 };
 

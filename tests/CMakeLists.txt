@@ -6,13 +6,12 @@ add_executable(moro_unit_tests ${MORO_UNIT_TESTS})
 target_include_directories(moro_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(moro_unit_tests PRIVATE moro_cli_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(moro_unit_tests PRIVATE MORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Orocos KDL, when installed, is the independent oracle of tests/unit/test_analysis_kdl.cpp.
-find_package(orocos_kdl QUIET)
-if(orocos_kdl_FOUND)
-  target_include_directories(moro_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(moro_unit_tests PRIVATE ${orocos_kdl_LIBRARIES})
-  target_compile_definitions(moro_unit_tests PRIVATE MORO_HAVE_KDL=1)
-endif()
+# Orocos KDL is the independent oracle of tests/unit/test_analysis_kdl.cpp: required, so that the
+# oracle cannot vanish silently (scripts/install-deps.sh installs liborocos-kdl-dev).
+find_package(orocos_kdl REQUIRED)
+target_include_directories(moro_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(moro_unit_tests PRIVATE ${orocos_kdl_LIBRARIES})
+target_compile_definitions(moro_unit_tests PRIVATE MORO_HAVE_KDL=1)
 gtest_discover_tests(moro_unit_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests run the built moro-cli as a user would.

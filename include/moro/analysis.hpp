@@ -90,10 +90,8 @@ struct RankMax {
   std::string method() const;
 };
 // The largest rank of the task Jacobian of `target` over seeded generic configurations within the
-// limits (deterministic). Linear and angular task rows are first divided by the largest linear
-// and angular column norms of the whole 6 x n Jacobian (unit-free); sigmas at or below
-// relative_tolerance (1e-10) * max(sigma_max, 1) are then round-off of true zeros (e.g.
-// cos(pi/2) in a base rotation), not rank.
+// limits (deterministic), under the default tolerance policy of TaskAnalysis (task_analysis.hpp):
+// sigmas of D J above 1e-10 * S count, S the task's scale over the arm (unit-free).
 RankMax estimate_rank_max(const Robot& robot, const Task& task, const Target& target,
                           int samples = 64, std::uint64_t seed = 0x5eed);
 

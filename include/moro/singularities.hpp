@@ -14,6 +14,7 @@
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/robot.hpp"
+#include "moro/task_analysis.hpp"
 
 namespace moro {
 
@@ -21,10 +22,11 @@ namespace moro {
 struct SingularityOptions {
   Task task = Task::full();
   Target target = Target::tool();
-  // Absolute tolerance on the singular values; none: relative_tolerance * sigma_max at each q.
+  // Absolute tolerance on the singular values; none: the TaskAnalysis default, relative_tolerance
+  // times the task's scale S over the arm (unit-free, the same as `rank`).
   std::optional<double> tol;
-  // 1e-10: far above the round-off of a converged search point (~1e-15 sigma_max) and far below
-  // the sigma_r of a configuration 1e-9 rad away from a singularity.
+  // 1e-10: far above the round-off of a converged search point (~1e-15 S) and far below the
+  // sigma_r of a configuration 1e-9 rad away from a singularity.
   double relative_tolerance = 1e-10;
 };
 
@@ -43,7 +45,10 @@ struct SingularityCheck {
   Eigen::MatrixXd null_motions;
 };
 
-// rank_max: as estimate_rank_max gives it for opts.task and opts.target.
+// The check on the analysis of a run (one SVD per configuration, plus one nearby when the task
+// has directions no configuration reaches).
+SingularityCheck check_singularity(TaskAnalysis& analysis, const Eigen::VectorXd& q);
+// As above with an analysis built for this call; rank_max: as estimate_rank_max gives it.
 SingularityCheck check_singularity(const Robot& robot, const Eigen::VectorXd& q,
                                    const SingularityOptions& opts, int rank_max);
 

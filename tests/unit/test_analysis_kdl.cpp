@@ -1,7 +1,7 @@
 // Rank, singular values and null spaces of task Jacobians checked against an independent
 // implementation: Orocos KDL's Jacobian solver (its own chain of DH frames) and its Householder
-// SVD (svd_eigen_HH), over the published robots in robots/ and random DH tables.
-#ifdef MORO_HAVE_KDL
+// SVD (svd_eigen_HH), over the published robots in robots/ and random DH tables. KDL is
+// required (tests/CMakeLists.txt), so this oracle cannot vanish silently.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +14,7 @@
 #include "moro/analysis.hpp"
 #include "moro/kinematics.hpp"
 #include "moro/robot_file.hpp"
+#include "moro/task_analysis.hpp"
 
 namespace {
 using moro::Robot;
@@ -131,20 +132,26 @@ TEST(AnalysisVsKdl, PublishedAndRandomRobots) {
           target.is_tool ? to_kdl(r.tool()) : KDL::Frame(KDL::Vector(pk.x(), pk.y(), pk.z()));
       const int links = target.is_tool ? n : k;
       for (const moro::Task& task : tasks) {
-        const int rank_max = moro::estimate_rank_max(r, task, target).rank_max;
+        moro::TaskAnalysis analysis(r, task, target);
+        const int rank_max = analysis.rank_max();
         for (int s = 0; s < 4; ++s) {
           const Eigen::VectorXd q = moro::random_configuration(r, rng);
-          moro::Jacobian J;
-          moro::jacobian(r, moro::forward(r, q), target, J);
-          const Eigen::MatrixXd Jt = moro::task_jacobian(J, task);
+          analysis.compute(q);
+          const Eigen::MatrixXd& Jt = analysis.Jt();
           const Eigen::MatrixXd Jk = kdl_jacobian(r, q, links, tip);
+          // The Jacobian itself, entry by entry.
+          const double jscale = std::max(1.0, Jk.cwiseAbs().maxCoeff());
+          for (Eigen::Index i = 0; i < 6; ++i)
+            for (Eigen::Index j = 0; j < n; ++j)
+              ASSERT_NEAR(analysis.J()(i, j), Jk(i, j), 1e-12 * jscale)
+                  << "J(" << i << "," << j << ")";
           Eigen::MatrixXd Jkt(task.size(), n);
           for (int i = 0; i < task.size(); ++i)
             Jkt.row(i) = Jk.row(task.rows[static_cast<size_t>(i)]);
           const double scale = std::max(1.0, Jk.colwise().norm().maxCoeff());
           const int rank_kdl = robust_rank(kdl_svd(Jkt, 0).sigma, scale);
           const KdlSvd ref = kdl_svd(Jkt, rank_kdl);
-          const moro::RankInfo info = moro::analyse_rank(Jt, std::nullopt, rank_max);
+          const moro::RankInfo info = analysis.info();
           SCOPED_TRACE(r.name() + " task " + std::to_string(task.size()) + " rows, link " +
                        std::to_string(links) + ", sample " + std::to_string(s));
           // At a random (generic) configuration the rank is rank_max.
@@ -156,7 +163,7 @@ TEST(AnalysisVsKdl, PublishedAndRandomRobots) {
             EXPECT_NEAR(info.singular_values(i), ref.sigma(i),
                         1e-9 * ref.sigma(i) + 1e-13 * std::max(smax, 1.0))
                 << "sigma" << i + 1;
-          const moro::NullSpace ns = moro::null_space(Jt, info.rank);
+          const moro::NullSpace ns = analysis.null_space();
           ASSERT_EQ(ns.basis.cols(), n - rank_kdl);
           // Same space: the orthogonal projectors onto the null spaces agree.
           const Eigen::MatrixXd P_ours = ns.basis * ns.basis.transpose();
@@ -172,4 +179,3 @@ TEST(AnalysisVsKdl, PublishedAndRandomRobots) {
 }
 
 }  // namespace
-#endif
