@@ -8,6 +8,7 @@
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
+#include "moro/task_analysis.hpp"
 
 namespace {
 using moro::DHJoint;
@@ -46,6 +47,13 @@ Eigen::MatrixXd task_J(const Robot& r, const Eigen::VectorXd& q, const Task& t) 
   return moro::task_jacobian(moro::jacobian(r, moro::forward(r, q)), t);
 }
 
+// The rank record of moro-cli's one policy (TaskAnalysis) at q.
+moro::RankInfo analyse(const Robot& r, const Eigen::VectorXd& q, const Task& t) {
+  moro::TaskAnalysis a(r, t, moro::Target::tool());
+  a.compute(q);
+  return a.info();
+}
+
 int rank_max(const Robot& r, const Task& t) {
   return moro::estimate_rank_max(r, t, moro::Target::tool()).rank_max;
 }
@@ -66,7 +74,7 @@ TEST(Rank, Planar2RManipulabilityAndSingularSet) {
   const int rmax = rank_max(r, t);
   EXPECT_EQ(rmax, 2);
   // |det J_v| = a1 a2 |sin q2| (Siciliano et al. 2009, eq. 3.41).
-  auto info = moro::analyse_rank(task_J(r, Eigen::Vector2d(0, M_PI / 2), t), std::nullopt, rmax);
+  auto info = analyse(r, Eigen::Vector2d(0, M_PI / 2), t);
   EXPECT_NEAR(info.manipulability, 6.0, 1e-14);
   EXPECT_FALSE(info.singular);
   EXPECT_TRUE(info.full_rank);
@@ -79,7 +87,7 @@ TEST(Rank, Planar2RManipulabilityAndSingularSet) {
   ASSERT_TRUE(info.condition.has_value());
   EXPECT_NEAR(*info.condition, s1 / s2, 1e-12);
 
-  info = moro::analyse_rank(task_J(r, Eigen::Vector2d(0.7, 0), t), std::nullopt, rmax);
+  info = analyse(r, Eigen::Vector2d(0.7, 0), t);
   EXPECT_EQ(info.manipulability, 0.0);
   EXPECT_EQ(info.rank, 1);
   EXPECT_TRUE(info.singular);
@@ -87,7 +95,7 @@ TEST(Rank, Planar2RManipulabilityAndSingularSet) {
 
   for (double q1 : {-2.0, 0.0, 1.1})
     for (double q2 : {-M_PI, -2.0, -1e-6, 0.0, 1e-6, 0.5, M_PI / 2, 3.0, M_PI - 1e-6, M_PI}) {
-      const auto i = moro::analyse_rank(task_J(r, Eigen::Vector2d(q1, q2), t), std::nullopt, rmax);
+      const auto i = analyse(r, Eigen::Vector2d(q1, q2), t);
       const bool on_singular_set = q2 == 0.0 || std::abs(q2) == M_PI;
       EXPECT_EQ(i.rank, on_singular_set ? 1 : 2) << q1 << " " << q2;
       EXPECT_NEAR(i.manipulability, 6 * std::abs(std::sin(q2)), 1e-13) << q2;
@@ -98,7 +106,7 @@ TEST(Rank, Planar3RTaskDependentRankMax) {
   const Robot r = planar({1, 0.8, 0.5});
   const Eigen::Vector3d q(0.2, 0.8, -0.4);
   const Task txy = moro::parse_task("vx,vy");
-  const auto i2 = moro::analyse_rank(task_J(r, q, txy), std::nullopt, rank_max(r, txy));
+  const auto i2 = analyse(r, q, txy);
   EXPECT_EQ(i2.rank, 2);
   EXPECT_EQ(i2.rank_max, 2);
   EXPECT_FALSE(i2.singular);
@@ -108,15 +116,14 @@ TEST(Rank, Planar3RTaskDependentRankMax) {
   const Task txyz = moro::parse_task("vx,vy,vz");
   const int rmax = rank_max(r, txyz);
   EXPECT_EQ(rmax, 2);
-  const auto i3 = moro::analyse_rank(task_J(r, q, txyz), std::nullopt, rmax);
+  const auto i3 = analyse(r, q, txyz);
   EXPECT_EQ(i3.rank, 2);
   EXPECT_FALSE(i3.singular);
   EXPECT_FALSE(i3.full_rank);
   EXPECT_FALSE(i3.condition.has_value());
   EXPECT_EQ(i3.manipulability, 0.0);
   // Stretched: singular for the task, by the rank_max definition.
-  const auto is =
-      moro::analyse_rank(task_J(r, Eigen::Vector3d(0.3, 0, 0), txyz), std::nullopt, rmax);
+  const auto is = analyse(r, Eigen::Vector3d(0.3, 0, 0), txyz);
   EXPECT_EQ(is.rank, 1);
   EXPECT_TRUE(is.singular);
 }
@@ -126,16 +133,14 @@ TEST(Rank, CartesianPPPOrientationRankZero) {
   const Task t = moro::parse_task("orientation");
   const int rmax = rank_max(r, t);
   EXPECT_EQ(rmax, 0);
-  const auto info =
-      moro::analyse_rank(task_J(r, Eigen::Vector3d(0.1, 0.2, 0.3), t), std::nullopt, rmax);
+  const auto info = analyse(r, Eigen::Vector3d(0.1, 0.2, 0.3), t);
   EXPECT_EQ(info.rank, 0);
   EXPECT_FALSE(info.singular);
   EXPECT_FALSE(info.condition.has_value());
   EXPECT_EQ(info.manipulability, 0.0);
   EXPECT_EQ(info.singular_values.norm(), 0.0);
   const Task p = moro::parse_task("position");
-  const auto ip = moro::analyse_rank(task_J(r, Eigen::Vector3d(0.1, 0.2, 0.3), p), std::nullopt,
-                                     rank_max(r, p));
+  const auto ip = analyse(r, Eigen::Vector3d(0.1, 0.2, 0.3), p);
   EXPECT_EQ(ip.rank, 3);
   // Three orthogonal unit axes: all sigmas 1, condition 1, manipulability 1.
   EXPECT_NEAR(*ip.condition, 1.0, 1e-15);
@@ -220,9 +225,10 @@ TEST(NullSpace, SevenJointArmHasOneDimensionalNullSpace) {
   const Robot r = iiwa();
   const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.1, 0.5, -0.3, 1.2, 0.4, -0.8, 0.3).finished();
   const Eigen::MatrixXd Jt = task_J(r, q, Task::full());
-  const auto info = moro::analyse_rank(Jt, std::nullopt, rank_max(r, Task::full()));
-  ASSERT_EQ(info.rank, 6);
-  const moro::NullSpace ns = moro::null_space(Jt, info.rank);
+  moro::TaskAnalysis a(r, Task::full(), moro::Target::tool());
+  a.compute(q);
+  ASSERT_EQ(a.rank(), 6);
+  const moro::NullSpace ns = a.null_space();
   ASSERT_EQ(ns.basis.cols(), 1);
   EXPECT_LT((Jt * ns.basis).norm(), 1e-14);
   EXPECT_NEAR(ns.basis.norm(), 1.0, 1e-15);
@@ -232,7 +238,8 @@ TEST(NullSpace, SevenJointArmHasOneDimensionalNullSpace) {
   ns.basis.col(0).cwiseAbs().maxCoeff(&imax);
   EXPECT_GT(ns.basis(imax, 0), 0);
   // Same input, same bytes.
-  EXPECT_EQ(moro::null_space(Jt, 6).basis, ns.basis);
+  a.compute(q);
+  EXPECT_EQ(a.null_space().basis, ns.basis);
   // The projection (I - J^+ J) qd, J^+ from the closed form J^T (J J^T)^-1.
   const Eigen::VectorXd qd = Eigen::VectorXd::LinSpaced(7, 1, 7);
   const Eigen::MatrixXd Jp = Jt.transpose() * (Jt * Jt.transpose()).inverse();
@@ -256,9 +263,12 @@ TEST(NullSpace, RandomRobotsIdentities) {
     const Task tasks[] = {Task::full(), moro::parse_task("position"),
                           moro::parse_task("orientation"), moro::parse_task("wz,vx")};
     for (const Task& t : tasks) {
-      const Eigen::MatrixXd Jt = task_J(r, moro::random_configuration(r, rng), t);
-      const auto info = moro::analyse_rank(Jt, std::nullopt, rank_max(r, t));
-      const auto ns = moro::null_space(Jt, info.rank);
+      const Eigen::VectorXd q = moro::random_configuration(r, rng);
+      const Eigen::MatrixXd Jt = task_J(r, q, t);
+      moro::TaskAnalysis a(r, t, moro::Target::tool());
+      a.compute(q);
+      const moro::RankInfo info = a.info();
+      const auto ns = a.null_space();
       ASSERT_EQ(ns.basis.cols(), n - info.rank);
       EXPECT_LE(info.rank, info.rank_max);
       if (ns.basis.cols() == 0) continue;
@@ -271,14 +281,19 @@ TEST(NullSpace, RandomRobotsIdentities) {
   }
 }
 
-TEST(LostDirections, Planar3RCannotMoveInVz) {
+TEST(LostDirections, Planar3RNeverReachesVzSoVzIsNotLost) {
+  // vz is out of reach everywhere (rank_max 2 of 3 rows): a regular configuration loses
+  // nothing; the folded one (q2 = pi, q3 = 0 with a2 != a3... any q2 = 0 or pi, q3 = 0 or pi
+  // puts the three links on one line) loses the radial direction only, never vz.
   const Robot r = planar({1, 0.8, 0.5});
-  const Eigen::MatrixXd Jt =
-      task_J(r, Eigen::Vector3d(0.2, 0.8, -0.4), moro::parse_task("vx,vy,vz"));
-  const Eigen::MatrixXd lost = moro::lost_directions(Jt, 2);
+  moro::TaskAnalysis a(r, moro::parse_task("vx,vy,vz"), moro::Target::tool());
+  a.compute(Eigen::Vector3d(0.2, 0.8, -0.4));
+  EXPECT_EQ(a.lost_directions().cols(), 0);
+  a.compute(Eigen::Vector3d(0.2, M_PI, 0));
+  const Eigen::MatrixXd lost = a.lost_directions();
   ASSERT_EQ(lost.cols(), 1);
-  EXPECT_LT((lost.col(0) - Eigen::Vector3d(0, 0, 1)).norm(), 1e-15);
-  EXPECT_EQ(moro::lost_directions(Jt.topRows(2), 2).cols(), 0);
+  EXPECT_NEAR(std::abs(lost(0, 0) * std::cos(0.2) + lost(1, 0) * std::sin(0.2)), 1.0, 1e-9);
+  EXPECT_NEAR(lost(2, 0), 0.0, 1e-9);
 }
 
 }  // namespace
