@@ -25,7 +25,11 @@ struct VelocityIkOptions {
   // Singular-value threshold of the pseudo-inverse (the rank tolerance); none: the default
   // max(m,n)*eps*sigma_max of analyse_rank.
   std::optional<double> sv_tol;
-  int rank_max = -1;                 // caps the rank as in analyse_rank; < 0: min(m, n)
+  int rank_max = -1;  // caps the rank as in analyse_rank; < 0: min(m, n)
+  // A rank decided elsewhere (e.g. by a task analysis shared with other commands): the
+  // pseudo-inverse keeps the first `rank` sigmas (those > 0) instead of counting sigma > sv_tol
+  // capped at rank_max, and VelocityIk::rank reports it. Must be in 0..min(m, n).
+  std::optional<int> rank;
   std::optional<RateLimits> limits;  // applied by clipping, after the solve
   double residual_tol = 1e-9;        // within_tol: ||Jt qd - v||_2 <= residual_tol
 };
@@ -35,14 +39,16 @@ struct VelocityIk {
   Eigen::VectorXd achieved;  // Jt * qd, m values
   double residual = 0;       // ||achieved - v||_2
   bool within_tol = false;   // residual <= residual_tol
-  int rank = 0;              // rank of Jt (as analyse_rank counts it)
-  double tolerance = 0;      // the singular-value threshold used for the rank
+  int rank = 0;              // rank of Jt (as analyse_rank counts it), or options.rank if given
+  double tolerance = 0;      // the singular-value threshold (sv_tol or the default) of the count
   std::vector<int> clipped;  // joints (1-based) whose rate was clipped to a limit
 };
 
 // Joint velocity for the desired task velocity v (m values). Without damping and limits it is
 // the minimum-norm least-squares solution Jt^+ v. Throws std::invalid_argument on size mismatch,
-// damping <= 0 or limits with lo > hi.
+// damping <= 0 (or not finite), a rank outside 0..min(m, n) or limits with lo > hi.
+// For finite Jt and v the results are finite wherever the exact ones are representable: no
+// intermediate (gains, U^T v, Jt qd, the residual's norm) overflows or underflows to NaN.
 VelocityIk velocity_ik(const Eigen::MatrixXd& Jt, const Eigen::VectorXd& v,
                        const VelocityIkOptions& options);
 
