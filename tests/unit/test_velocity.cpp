@@ -121,7 +121,7 @@ bool no_nan(const moro::VelocityIk& ik) {
 
 TEST(VelocityIkNumerics, TinyDampingIsThePseudoInverse) {
   // J = [[-3, -3], [2, 0]], det = 6, J^-1 = [[0, 1/2], [-1/3, -1/2]]: J^-1 (1, 1) = (1/2, -5/6).
-  // With lambda = 1e-300, lambda^2 / sigma^2 ~ 1e-600: DLS equals J^+ v to the last digit.
+  // With lambda = 1e-300, lambda^2 / sigma^2 ~ 1e-600: DLS equals J^+ v up to round-off.
   moro::VelocityIkOptions o;
   o.damping = 1e-300;
   const moro::VelocityIk ik = moro::velocity_ik(mat2(-3, -3, 2, 0), Eigen::Vector2d(1, 1), o);
