@@ -16,6 +16,8 @@
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
 #include "moro/robot.hpp"
+#include "moro/singularities.hpp"
+#include "moro/task_analysis.hpp"
 
 #ifdef MORO_BENCH_KDL
 #include <kdl/chain.hpp>
@@ -140,6 +142,33 @@ void BM_AnalyseRank(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AnalyseRank);
+
+// What `moro-cli rank` does per configuration: forward pass, Jacobian, one SVD (values only).
+void BM_TaskAnalysisValues(benchmark::State& state) {
+  moro::TaskAnalysis a(puma(), moro::Task::full(), moro::Target::tool());
+  const Eigen::MatrixXd& Q = configurations();
+  int k = 0;
+  for (auto _ : state) {
+    a.compute(Q.col(k), moro::TaskAnalysis::Needs::Values);
+    benchmark::DoNotOptimize(a.rank());
+    k = (k + 1) & (kRing - 1);
+  }
+}
+BENCHMARK(BM_TaskAnalysisValues);
+
+// What `moro-cli singularities --q` does per configuration: the same, with U and V, then lost
+// directions and null motions read from that one SVD.
+void BM_SingularityCheck(benchmark::State& state) {
+  moro::TaskAnalysis a(puma(), moro::Task::full(), moro::Target::tool());
+  const Eigen::MatrixXd& Q = configurations();
+  int k = 0;
+  for (auto _ : state) {
+    const moro::SingularityCheck c = moro::check_singularity(a, Q.col(k));
+    benchmark::DoNotOptimize(c.null_motions.data());
+    k = (k + 1) & (kRing - 1);
+  }
+}
+BENCHMARK(BM_SingularityCheck);
 
 // For comparison: the same singular values from a fixed-size 6 x 6 JacobiSVD (no heap, loops
 // unrolled), what a 6-joint full-task analysis could use instead of the dynamic-size one.
