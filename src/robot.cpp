@@ -3,24 +3,25 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "moro/number_text.hpp"
+
 namespace moro {
 
 namespace {
 constexpr double kRigidTol = 1e-9;
+constexpr const char* kRigidTolText = "1e-9";  // as the docs write it (to_chars says 1e-09)
 
 std::string joint_label(size_t row) {
   return "joint " + std::to_string(row + 1);
 }
 
-// Lengths and angles beyond 1e100 can only be typos, and bounding them keeps every frame
-// origin and Jacobian entry finite (no overflow to inf in forward() or the SVDs).
-constexpr double kMaxMagnitude = 1e100;
+constexpr double kMaxMagnitude = kMaxModelMagnitude;
 
 void check_finite(double v, size_t row, const char* field) {
   if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude)
     throw std::invalid_argument(joint_label(row) + " " + field +
-                                ": expected a finite number of magnitude <= 1e100, got " +
-                                std::to_string(v));
+                                ": expected a finite number of magnitude <= " +
+                                number_text(kMaxMagnitude) + ", got " + number_text(v));
 }
 }  // namespace
 
@@ -46,21 +47,22 @@ void check_rigid(const Eigen::Matrix4d& T, const std::string& what) {
   const Eigen::RowVector4d last = T.row(3);
   if (last != Eigen::RowVector4d(0, 0, 0, 1))
     throw std::invalid_argument(what + ": expected last row [0, 0, 0, 1], got [" +
-                                std::to_string(last(0)) + ", " + std::to_string(last(1)) + ", " +
-                                std::to_string(last(2)) + ", " + std::to_string(last(3)) + "]");
-  if (T.topRightCorner<3, 1>().cwiseAbs().maxCoeff() > kMaxMagnitude)
-    throw std::invalid_argument(what + ": expected a translation of magnitude <= 1e100, got " +
-                                std::to_string(T.topRightCorner<3, 1>().cwiseAbs().maxCoeff()));
+                                number_text(last(0)) + ", " + number_text(last(1)) + ", " +
+                                number_text(last(2)) + ", " + number_text(last(3)) + "]");
+  const double far = T.topRightCorner<3, 1>().cwiseAbs().maxCoeff();
+  if (far > kMaxMagnitude)
+    throw std::invalid_argument(what + ": expected a translation of magnitude <= " +
+                                number_text(kMaxMagnitude) + ", got " + number_text(far));
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > kRigidTol)
     throw std::invalid_argument(
-        what + ": expected an orthonormal rotation (|R^T R - I| <= 1e-9), got " + "an error of " +
-        std::to_string(err) + " (write entries such as sqrt(2)/2 in full, or use {xyz, rpy})");
+        what + ": rotation is not orthonormal: |R^T R - I| = " + number_text(err) + " > " +
+        kRigidTolText + " (write entries such as sqrt(2)/2 in full, or use {xyz, rpy})");
   const double det = R.determinant();
   if (det < 0)
     throw std::invalid_argument(what + ": expected a rotation with determinant +1, got " +
-                                std::to_string(det) + " (a reflection)");
+                                number_text(det) + " (a reflection)");
 }
 
 Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometry3d& base,
@@ -83,11 +85,11 @@ Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometr
       check_finite(j.limits->hi, i, "limits");
       if (j.limits->lo > j.limits->hi)
         throw std::invalid_argument(joint_label(i) + " limits: expected min <= max, got [" +
-                                    std::to_string(j.limits->lo) + ", " +
-                                    std::to_string(j.limits->hi) + "]");
+                                    number_text(j.limits->lo) + ", " + number_text(j.limits->hi) +
+                                    "]");
     }
-    if (j.com && !j.com->allFinite())
-      throw std::invalid_argument(joint_label(i) + " com: expected finite coordinates");
+    if (j.com)
+      for (Eigen::Index k = 0; k < 3; ++k) check_finite((*j.com)(k), i, "com");
     Trig t{};
     exact_sincos(j.alpha, t.sa, t.ca);
     exact_sincos(j.theta, t.st, t.ct);

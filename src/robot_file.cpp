@@ -1,23 +1,28 @@
 #include "moro/robot_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <set>
 #include <sstream>
+#include <system_error>
+
+#include "moro/number_text.hpp"
 
 namespace moro {
 
 namespace {
 
-constexpr std::uintmax_t kMaxFileSize = 16u << 20;
+constexpr size_t kMaxFileSize = 16u << 20;
 
 // Levenshtein distance, for "did you mean" hints on misspelt keys.
 size_t edit_distance(const std::string& a, const std::string& b) {
@@ -35,27 +40,78 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-// Messages are one line: control characters of the file's text are shown escaped.
+// The length of the valid UTF-8 sequence (RFC 3629: no overlong forms, surrogates or code points
+// above U+10FFFF) starting at s[i], or 0 if the bytes there are not one.
+size_t utf8_sequence(const std::string& s, size_t i) {
+  const auto b = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  if (c < 0x80) return 1;
+  size_t len = 0;
+  unsigned char lo = 0x80, hi = 0xbf;
+  if (c >= 0xc2 && c <= 0xdf)
+    len = 2;
+  else if (c == 0xe0)
+    len = 3, lo = 0xa0;
+  else if ((c >= 0xe1 && c <= 0xec) || c == 0xee || c == 0xef)
+    len = 3;
+  else if (c == 0xed)
+    len = 3, hi = 0x9f;
+  else if (c == 0xf0)
+    len = 4, lo = 0x90;
+  else if (c >= 0xf1 && c <= 0xf3)
+    len = 4;
+  else if (c == 0xf4)
+    len = 4, hi = 0x8f;
+  else
+    return 0;
+  if (i + len > s.size() || b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (size_t k = 2; k < len; ++k)
+    if (b(i + k) < 0x80 || b(i + k) > 0xbf) return 0;
+  return len;
+}
+
+// Whether the sequence of `len` bytes at s[i] is a C0 or C1 control character or DEL.
+bool is_control(const std::string& s, size_t i, size_t len) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  if (len == 1) return c < 0x20 || c == 0x7f;
+  return len == 2 && c == 0xc2 && static_cast<unsigned char>(s[i + 1]) < 0xa0;
+}
+
+// Messages are one line of UTF-8: control characters and bytes that are not UTF-8 are shown
+// escaped.
 std::string one_line(const std::string& text) {
+  static const char kHex[] = "0123456789abcdef";
   std::string out;
   out.reserve(text.size());
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
+  for (size_t i = 0; i < text.size();) {
+    const size_t len = utf8_sequence(text, i);
+    const auto c = static_cast<unsigned char>(text[i]);
     if (c == '\n')
       out += "\\n";
     else if (c == '\r')
       out += "\\r";
     else if (c == '\t')
       out += "\\t";
-    else if (c < 0x20 || c == 0x7f) {
-      static const char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    } else
-      out += ch;
+    else if (len == 0 || is_control(text, i, len)) {
+      for (size_t k = 0; k < std::max<size_t>(len, 1); ++k) {
+        const auto b = static_cast<unsigned char>(text[i + k]);
+        out += "\\x";
+        out += kHex[b >> 4];
+        out += kHex[b & 15];
+      }
+    } else {
+      out.append(text, i, len);
+    }
+    i += std::max<size_t>(len, 1);
   }
   return out;
+}
+
+std::string place(const std::string& source, const YAML::Mark& m) {
+  std::ostringstream os;
+  os << source;
+  if (!m.is_null() && m.line >= 0) os << ':' << m.line + 1 << ':' << m.column + 1;
+  return os.str();
 }
 
 // A scalar as quoted in a message, shortened if long.
@@ -80,7 +136,8 @@ std::string describe(const YAML::Node& node) {
 
 class Loader {
  public:
-  explicit Loader(std::string source) : source_(std::move(source)) {}
+  Loader(std::string source, std::vector<std::string>* warnings)
+      : source_(std::move(source)), warnings_(warnings) {}
 
   Robot load(const YAML::Node& root) {
     if (!root.IsMap())
@@ -91,10 +148,10 @@ class Loader {
       if (u == "deg" || u == "degree" || u == "degrees")
         deg_ = true;
       else if (u != "rad" && u != "radian" && u != "radians")
-        fail(unit, "angle_unit: expected rad or deg, got '" + shown(u) + "'");
+        fail(unit, "angle_unit: expected rad, radians, deg or degrees, got '" + shown(u) + "'");
     }
     std::string name;
-    if (const YAML::Node n = root["name"]) name = scalar(n, "name");
+    if (const YAML::Node n = root["name"]) name = text_name(n, "name");
     const YAML::Node joints = root["joints"];
     if (!joints) fail(root, "expected a 'joints' list (one DH row per joint), got none");
     if (!joints.IsSequence() || joints.size() == 0)
@@ -113,12 +170,12 @@ class Loader {
 
  private:
   [[noreturn]] void fail(const YAML::Node& node, const std::string& msg) const {
-    std::ostringstream os;
-    os << source_;
-    const YAML::Mark m = node.Mark();
-    if (!m.is_null() && m.line >= 0) os << ':' << m.line + 1 << ':' << m.column + 1;
-    os << ": " << one_line(msg);
-    throw RobotFileError(os.str());
+    throw RobotFileError(place(source_, node.Mark()) + ": " + one_line(msg));
+  }
+
+  void warn(const YAML::Node& node, const std::string& msg) const {
+    if (warnings_)
+      warnings_->push_back(place(source_, node.Mark()) + ": warning: " + one_line(msg));
   }
 
   void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed,
@@ -157,30 +214,67 @@ class Loader {
     return node.Scalar();
   }
 
-  double number(const YAML::Node& node, const std::string& what) const {
+  // A name: UTF-8 text without control characters.
+  std::string text_name(const YAML::Node& node, const std::string& what) const {
+    const std::string s = scalar(node, what);
+    for (size_t i = 0; i < s.size();) {
+      const size_t len = utf8_sequence(s, i);
+      if (len == 0)
+        fail(node, what + ": expected UTF-8 text, got '" + shown(s) + "' (byte " +
+                       std::to_string(i + 1) + " is not UTF-8)");
+      if (is_control(s, i, len))
+        fail(node, what + ": expected a name without control characters, got '" + shown(s) + "'");
+      i += len;
+    }
+    return s;
+  }
+
+  // Every number of the file, written as a plain number or an expression, with magnitude at
+  // most kMaxModelMagnitude.
+  double number(const YAML::Node& node, const std::string& what,
+                ExpressionUnits units = ExpressionUnits::Plain) const {
     if (!node.IsScalar())
       fail(node, what + ": expected a number or an expression, got " + describe(node));
+    double v = 0;
     try {
-      return evaluate_expression(node.Scalar());
+      v = evaluate_expression(node.Scalar(), units, "angle_unit: deg");
     } catch (const std::invalid_argument& e) {
       fail(node, what + ": " + e.what());
     }
+    if (std::abs(v) > kMaxModelMagnitude)
+      fail(node, what + ": expected a number of magnitude <= " + number_text(kMaxModelMagnitude) +
+                     ", got " + number_text(v));
+    return v;
   }
 
-  double angle(const YAML::Node& node, const std::string& what) const {
+  // An angle in angle_unit, returned in rad. `field` ("alpha", ...) names it in the warning
+  // that a radian angle beyond 2 pi was probably meant in degrees.
+  double angle(const YAML::Node& node, const std::string& what, const std::string& field) const {
+    if (deg_) return number(node, what, ExpressionUnits::Degrees) * (M_PI / 180.0);
     const double v = number(node, what);
-    return deg_ ? v * (M_PI / 180.0) : v;
+    if (std::abs(v) > 2 * M_PI)
+      warn(node, field + " = " + number_text(v) +
+                     " rad (more than 2π): did you mean degrees? (angle_unit: deg)");
+    return v;
+  }
+
+  // An angle in angle_unit, returned in rad, with no warning (limits may span several turns).
+  double angle(const YAML::Node& node, const std::string& what) const {
+    return deg_ ? number(node, what, ExpressionUnits::Degrees) * (M_PI / 180.0)
+                : number(node, what);
   }
 
   std::vector<double> numbers(const YAML::Node& node, size_t count, const std::string& what,
-                              bool angles = false) const {
+                              bool angles = false, const std::string& field = "") const {
     if (!node.IsSequence() || node.size() != count)
       fail(node,
            what + ": expected a list of " + std::to_string(count) + " numbers, got " +
                (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
     std::vector<double> out;
     for (size_t i = 0; i < count; ++i)
-      out.push_back(angles ? angle(node[i], what) : number(node[i], what));
+      out.push_back(!angles         ? number(node[i], what)
+                    : field.empty() ? angle(node[i], what)
+                                    : angle(node[i], what, field));
     return out;
   }
 
@@ -202,9 +296,9 @@ class Loader {
       fail(type, where + ": type: expected revolute or prismatic (r or p), got '" +
                      shown(type.Scalar()) + "'");
     if (const YAML::Node v = node["a"]) j.a = number(v, where + ": a");
-    if (const YAML::Node v = node["alpha"]) j.alpha = angle(v, where + ": alpha");
+    if (const YAML::Node v = node["alpha"]) j.alpha = angle(v, where + ": alpha", "alpha");
     if (const YAML::Node v = node["d"]) j.d = number(v, where + ": d");
-    if (const YAML::Node v = node["theta"]) j.theta = angle(v, where + ": theta");
+    if (const YAML::Node v = node["theta"]) j.theta = angle(v, where + ": theta", "theta");
     if (const YAML::Node v = node["limits"]) {
       const auto lim = numbers(v, 2, where + ": limits", j.type == JointType::Revolute);
       if (lim[0] > lim[1])
@@ -216,7 +310,7 @@ class Loader {
       const auto c = numbers(v, 3, where + ": com");
       j.com = Eigen::Vector3d(c[0], c[1], c[2]);
     }
-    if (const YAML::Node v = node["name"]) j.name = scalar(v, where + ": name");
+    if (const YAML::Node v = node["name"]) j.name = text_name(v, where + ": name");
     return j;
   }
 
@@ -229,7 +323,7 @@ class Loader {
         T.topRightCorner<3, 1>() << p[0], p[1], p[2];
       }
       if (const YAML::Node v = node["rpy"]) {
-        const auto a = numbers(v, 3, what + ": rpy", true);
+        const auto a = numbers(v, 3, what + ": rpy", true, what + " rpy");
         T.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) *
                                    Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
                                    Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()))
@@ -257,19 +351,9 @@ class Loader {
   }
 
   std::string source_;
+  std::vector<std::string>* warnings_;
   bool deg_ = false;
 };
-
-}  // namespace
-
-namespace {
-
-std::string place(const std::string& source, const YAML::Mark& m) {
-  std::ostringstream os;
-  os << source;
-  if (!m.is_null() && m.line >= 0) os << ':' << m.line + 1 << ':' << m.column + 1;
-  return os.str();
-}
 
 // Parser events of one document: where its first node starts and whether it is only a null.
 class DocumentScan : public YAML::EventHandler {
@@ -329,9 +413,70 @@ void check_single_document(const std::string& text, const std::string& source) {
                          ": expected one YAML document, got more (a second one starts here)");
 }
 
+// What errno says, as the tail of a message: "no such file or directory".
+std::string error_text(int err) {
+  std::string text = std::error_code(err, std::generic_category()).message();
+  if (!text.empty()) text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+// The bytes of any readable file (regular, FIFO, character device, "-" for stdin), at most
+// kMaxFileSize of them, read in chunks so that an endless stream stops at the cap.
+std::string read_robot_text(const std::string& path, const std::string& source) {
+  int fd = STDIN_FILENO;
+  if (path != "-") {
+    do fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+    while (fd < 0 && errno == EINTR);
+    if (fd < 0) throw RobotFileError(source + ": cannot read the robot file: " + error_text(errno));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() {
+      if (fd != STDIN_FILENO) ::close(fd);
+    }
+  } closer{fd};
+  const std::string directory = source + ": expected a robot file, got a directory";
+  struct stat st {};
+  if (::fstat(fd, &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw RobotFileError(directory);
+    if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > kMaxFileSize)
+      throw RobotFileError(source + ": expected a robot file of at most 16 MiB, got " +
+                           std::to_string(st.st_size) + " bytes");
+  }
+  std::string text;
+  std::vector<char> buf(64 * 1024);
+  size_t lines = 1;  // line number at the end of `text`
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      if (errno == EISDIR) throw RobotFileError(directory);
+      throw RobotFileError(source + ": cannot read the robot file: " + error_text(errno));
+    }
+    if (n == 0) break;
+    const auto end = buf.begin() + n;
+    const auto nul = std::find(buf.begin(), end, '\0');
+    if (nul != end)
+      throw RobotFileError(
+          source + ":" +
+          std::to_string(lines + static_cast<size_t>(std::count(buf.begin(), nul, '\n'))) +
+          ": expected a YAML text file, got binary data (a NUL byte)");
+    if (text.size() + static_cast<size_t>(n) > kMaxFileSize)
+      throw RobotFileError(source + ": expected a robot file of at most 16 MiB, got more");
+    lines += static_cast<size_t>(std::count(buf.begin(), end, '\n'));
+    text.append(buf.data(), static_cast<size_t>(n));
+  }
+  return text;
+}
+
 }  // namespace
 
 Robot parse_robot(const std::string& text, const std::string& source) {
+  return parse_robot(text, source, nullptr);
+}
+
+Robot parse_robot(const std::string& text, const std::string& source,
+                  std::vector<std::string>* warnings) {
   YAML::Node root;
   try {
     check_single_document(text, source);
@@ -343,7 +488,7 @@ Robot parse_robot(const std::string& text, const std::string& source) {
     throw RobotFileError(place(source, e.mark) + ": invalid YAML: " + one_line(e.msg));
   }
   try {
-    return Loader(source).load(root);
+    return Loader(source, warnings).load(root);
   } catch (const YAML::Exception& e) {
     // Defensive: any yaml-cpp conversion error still names the place.
     throw RobotFileError(place(source, e.mark) + ": " + one_line(e.msg));
@@ -351,31 +496,12 @@ Robot parse_robot(const std::string& text, const std::string& source) {
 }
 
 Robot load_robot(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st))
-    throw RobotFileError(path + ": cannot read the robot file: no such file");
-  if (fs::is_directory(st)) throw RobotFileError(path + ": expected a robot file, got a directory");
-  if (!fs::is_regular_file(st)) throw RobotFileError(path + ": expected a regular file");
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxFileSize)
-    throw RobotFileError(path + ": expected a robot file of at most 16 MiB, got " +
-                         std::to_string(size) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw RobotFileError(path + ": cannot read the robot file: permission denied or I/O error");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  const size_t nul = text.find('\0');
-  if (nul != std::string::npos) {
-    const size_t line = 1 + static_cast<size_t>(std::count(
-                                text.begin(), text.begin() + static_cast<long>(nul), '\n'));
-    throw RobotFileError(path + ":" + std::to_string(line) +
-                         ": expected a YAML text file, got binary data (a NUL byte)");
-  }
-  return parse_robot(text, path);
+  return load_robot(path, nullptr);
+}
+
+Robot load_robot(const std::string& path, std::vector<std::string>* warnings) {
+  const std::string source = path == "-" ? "<stdin>" : path;
+  return parse_robot(read_robot_text(path, source), source, warnings);
 }
 
 }  // namespace moro

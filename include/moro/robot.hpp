@@ -33,8 +33,9 @@ struct DHJoint {
 // frame {0} is the base frame, placed in the world by base(); the tool frame is tool() in {n}.
 class Robot {
  public:
-  // Throws std::invalid_argument ("expected ..., got ...") on an empty table, a non-finite
-  // parameter, limits with lo > hi, or a base/tool that is not a rigid transform.
+  // Throws std::invalid_argument ("expected ..., got ...") on an empty table, a parameter, limit
+  // or com coordinate that is not finite or beyond 1e100 in magnitude, limits with lo > hi, or a
+  // base/tool that is not a rigid transform.
   explicit Robot(std::vector<DHJoint> joints, std::string name = "",
                  const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
                  const Eigen::Isometry3d& tool = Eigen::Isometry3d::Identity());

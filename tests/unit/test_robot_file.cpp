@@ -142,11 +142,11 @@ TEST(RobotFile, MatrixShapesAndRigidity) {
                "r.yaml:3:18: ", "base: row 2: expected a list of 4 numbers, got a list of 3");
   expect_error(joints + "tool: 1\n", "r.yaml:3:7: ", "tool: expected a 4x4 matrix");
   expect_error(joints + "tool: [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n",
-               "r.yaml:3:7: ", "tool: expected an orthonormal rotation");
+               "r.yaml:3:7: ", "tool: rotation is not orthonormal: |R^T R - I| = 3 > 1e-9");
   expect_error(joints + "tool: [[1,0,0,0],[0,1,0,0],[0,0,-1,0],[0,0,0,1]]\n",
-               "r.yaml:3:7: ", "tool: expected a rotation with determinant +1");
+               "r.yaml:3:7: ", "tool: expected a rotation with determinant +1, got -1 (a reflection)");
   expect_error(joints + "tool: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]\n",
-               "r.yaml:3:7: ", "tool: expected last row [0, 0, 0, 1]");
+               "r.yaml:3:7: ", "tool: expected last row [0, 0, 0, 1], got [0, 0, 1, 1]");
   expect_error(
       joints + "tool:\n  - [1, 0, 0, 0]\n  - [0, 1, 0, 0]\n  - [0, 0, 1, x]\n  - [0, 0, 0, 1]\n",
       "r.yaml:6:15: ", "tool: row 3: expected a number or an expression, got 'x'");
@@ -195,7 +195,7 @@ TEST(RobotFile, AngleUnitDegrees) {
       parse_robot("angle_unit: rad\njoints:\n  - {type: r, alpha: 1.5}\n", "r.yaml");
   EXPECT_EQ(rad.joint(1).alpha, 1.5);
   expect_error("angle_unit: grad\njoints:\n  - {type: r}\n",
-               "r.yaml:1:13: ", "angle_unit: expected rad or deg, got 'grad'");
+               "r.yaml:1:13: ", "angle_unit: expected rad, radians, deg or degrees, got 'grad'");
 }
 
 TEST(RobotFile, ExpressionsAndAbbreviations) {
@@ -271,7 +271,7 @@ TEST(RobotFile, LoadFromFiles) {
 
   expect_load_error(dir.path.string(), ": expected a robot file, got a directory");
   expect_load_error((dir.path / "missing.yaml").string(),
-                    ": cannot read the robot file: no such file");
+                    ": cannot read the robot file: no such file or directory");
   expect_load_error(dir.write("empty.yaml", ""),
                     ": expected a robot description, got an empty file");
 }
