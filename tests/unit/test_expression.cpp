@@ -73,4 +73,66 @@ TEST(Expression, SeveralValuesAreNotOne) {
   expect_rejected("pi, 0", "got 'pi, 0'");
 }
 
+TEST(Expression, OnlyTheDocumentedNames) {
+  // Every documented name works, with its textbook value.
+  EXPECT_EQ(evaluate_expression("e"), M_E);
+  EXPECT_EQ(evaluate_expression("2*e"), 2 * M_E);
+  EXPECT_EQ(evaluate_expression("sin(pi/6)"), std::sin(M_PI / 6));
+  EXPECT_EQ(evaluate_expression("cos(0)"), 1.0);
+  EXPECT_EQ(evaluate_expression("tan(0)"), 0.0);
+  EXPECT_EQ(evaluate_expression("asin(1)"), std::asin(1.0));
+  EXPECT_EQ(evaluate_expression("acos(0)"), std::acos(0.0));
+  EXPECT_EQ(evaluate_expression("atan(1)"), std::atan(1.0));
+  EXPECT_EQ(evaluate_expression("atan2(1, -1)"), 3 * M_PI / 4);
+  EXPECT_EQ(evaluate_expression("abs(-2.5)"), 2.5);
+  EXPECT_EQ(evaluate_expression("exp(0)"), 1.0);
+  EXPECT_EQ(evaluate_expression("ln(e)"), 1.0);
+  EXPECT_EQ(evaluate_expression("log(e)"), 1.0);  // log is the natural logarithm, as ln
+  EXPECT_EQ(evaluate_expression("sqrt(16)"), 4.0);
+  // Exponents of number literals are not names.
+  EXPECT_EQ(evaluate_expression("2e-3*pi"), 2e-3 * M_PI);
+  EXPECT_EQ(evaluate_expression(".5E+1 + 1e2"), 105.0);
+  // muparser's own extras are not: _pi is 7.9e-13 off pi.
+  const std::string known =
+      "; known: pi, e, sqrt, sin, cos, tan, asin, acos, atan, atan2, abs, exp, ln, log)";
+  expect_rejected("_pi",
+                  "expected a number or an expression, got '_pi' (unknown name '_pi'" + known);
+  expect_rejected("2*_e", "got '2*_e' (unknown name '_e'" + known);
+  for (const char* extra : {"sinh(1)", "rint(2.5)", "sum(1,2)", "min(1, 2)", "log10(100)",
+                            "sign(-1)", "PI", "Pi/2", "deg(90)"})
+    expect_rejected(extra, "(unknown name '");
+  expect_rejected("1+foo", "got '1+foo' (unknown name 'foo'");
+}
+
+TEST(Expression, DegreeContextRejectsRadianQuantities) {
+  using moro::ExpressionUnits;
+  EXPECT_EQ(evaluate_expression("90", ExpressionUnits::Degrees), 90.0);
+  EXPECT_EQ(evaluate_expression("45+45", ExpressionUnits::Degrees, "--deg"), 90.0);
+  EXPECT_EQ(evaluate_expression("sqrt(2)*e", ExpressionUnits::Degrees), std::sqrt(2.0) * M_E);
+  EXPECT_EQ(evaluate_expression("pi/2", ExpressionUnits::Plain), M_PI / 2);
+  EXPECT_EQ(evaluate_expression("pi/2"), M_PI / 2);  // the one-argument form is unchanged
+  auto message = [](const std::string& text, const std::string& setting) {
+    try {
+      evaluate_expression(text, ExpressionUnits::Degrees, setting);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("pi/2", "--deg"),
+            "expected an angle in degrees (--deg), got 'pi/2', which uses pi (a radian quantity); "
+            "write 90, or drop --deg");
+  EXPECT_EQ(message("-pi/3", ""),
+            "expected an angle in degrees, got '-pi/3', which uses pi (a radian quantity); write "
+            "-60");
+  EXPECT_EQ(message("2*acos(0)", "angle_unit: deg"),
+            "expected an angle in degrees (angle_unit: deg), got '2*acos(0)', which uses acos "
+            "(its result is in radians); write 180, or drop angle_unit: deg");
+  EXPECT_EQ(message("atan2(1, 1)", ""),
+            "expected an angle in degrees, got 'atan2(1, 1)', which uses atan2 (its result is in "
+            "radians); write 45");
+  // Errors of the expression itself come first.
+  EXPECT_EQ(message("_pi", "--deg").rfind("expected a number or an expression, got '_pi'", 0), 0u);
+}
+
 }  // namespace
