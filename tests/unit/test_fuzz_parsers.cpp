@@ -35,6 +35,13 @@ const std::vector<std::string>& robot_seeds() {
       "tool:\n  xyz: [0, 0, 0.2]\n",
       "{joints: [{type: r, a: 0.5, alpha: pi/2}, {type: p, limits: [0, 1]}], base: "
       "[[0,-1,0,1],[1,0,0,2],[0,0,1,3],[0,0,0,1]]}\n",
+      // Hostile but valid: names in UTF-8, radian angles beyond 2 pi (warnings), pi in lengths.
+      "name: \"Gelenkarm \\u00e9\"\nangle_unit: degrees\njoints:\n"
+      "  - {type: r, alpha: 90, d: pi/10, limits: [-170, 170], name: \"\u00e4\"}\n"
+      "  - {type: p, theta: 90, limits: [0, pi], com: [1e100, 0, 0]}\n"
+      "tool: {xyz: [0, 0, pi], rpy: [0, 90, 0]}\n",
+      "angle_unit: radians\njoints:\n  - {type: r, alpha: 90, theta: -7, com: [0, 0, 1e-300]}\n"
+      "base: {rpy: [0, 0, 90]}\n",
   };
   return seeds;
 }
@@ -98,7 +105,23 @@ const char* const kYamlTokens[] = {"[",
                                    "\"\\u00e9\"",
                                    "sqrt(-1)",
                                    "1e-400",
-                                   "9e307*10"};
+                                   "9e307*10",
+                                   "_pi",
+                                   "_e",
+                                   "pi/2",
+                                   "atan(1)",
+                                   "sinh(1)",
+                                   "1e308",
+                                   "1.7e308",
+                                   "-1e101",
+                                   "1e100",
+                                   "name: ",
+                                   "\xc3\x28",
+                                   "\xed\xa0\x80",
+                                   "\"\\u0085\"",
+                                   "\"\\t\"",
+                                   "angle_unit: deg\n",
+                                   "angle_unit: rad\n"};
 
 std::string mutate(std::string s, std::mt19937_64& rng) {
   auto pick = [&](size_t n) {
@@ -156,6 +179,37 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
+// Whether `s` is one line of valid UTF-8 (checked by decoding, independently of the loader).
+bool is_one_line_utf8(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c == '\n' || c == '\r') return false;
+    const size_t len = c < 0x80         ? 1
+                       : (c >> 5) == 6  ? 2
+                       : (c >> 4) == 14 ? 3
+                       : (c >> 3) == 30 ? 4
+                                        : 0;
+    if (len == 0 || i + len > s.size()) return false;
+    uint32_t cp = len == 1 ? c : c & (0x7f >> len);
+    for (size_t k = 1; k < len; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if ((b >> 6) != 2) return false;
+      cp = (cp << 6) | (b & 0x3f);
+    }
+    static const uint32_t kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[len] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += len;
+  }
+  return true;
+}
+
+// Whether `message` starts with "fuzz.yaml:LINE" (a line number, maybe a column after it).
+bool names_file_line(const std::string& message) {
+  const std::string prefix = "fuzz.yaml:";
+  return message.rfind(prefix, 0) == 0 && message.size() > prefix.size() &&
+         std::isdigit(static_cast<unsigned char>(message[prefix.size()]));
+}
+
 void check_valid_robot(const moro::Robot& robot, const std::string& input) {
   ASSERT_GE(robot.dof(), 1) << escaped(input);
   const moro::Frames f = moro::forward(robot, Eigen::VectorXd::Zero(robot.dof()));
@@ -169,15 +223,22 @@ TEST(FuzzParsers, RobotFileMutationsParseOrThrowRobotFileError) {
   const auto start = std::chrono::steady_clock::now();
   for (int it = 0; it < 4000; ++it) {
     const std::string text = mutate(robot_seeds()[it % robot_seeds().size()], rng);
+    std::vector<std::string> warnings;
     try {
-      const moro::Robot robot = moro::parse_robot(text, "fuzz.yaml");
+      const moro::Robot robot = moro::parse_robot(text, "fuzz.yaml", &warnings);
       ++accepted;
       check_valid_robot(robot, text);
+      for (const std::string& w : warnings) {
+        ASSERT_TRUE(names_file_line(w)) << escaped(w);
+        ASSERT_NE(w.find(": warning: "), std::string::npos) << escaped(w);
+        ASSERT_TRUE(is_one_line_utf8(w)) << escaped(w);
+      }
     } catch (const moro::RobotFileError& e) {
       ++rejected;
       const std::string what = e.what();
       ASSERT_EQ(what.rfind("fuzz.yaml", 0), 0u) << what;
       ASSERT_EQ(what.find('\n'), std::string::npos) << "not one line: " << escaped(what);
+      ASSERT_TRUE(is_one_line_utf8(what)) << escaped(what);
     } catch (const std::exception& e) {
       FAIL() << "unexpected " << typeid(e).name() << ": " << e.what()
              << "\ninput: " << escaped(text);
@@ -188,6 +249,49 @@ TEST(FuzzParsers, RobotFileMutationsParseOrThrowRobotFileError) {
   // Both outcomes occur: the mutations are neither all harmless nor all fatal.
   EXPECT_GT(accepted, 100);
   EXPECT_GT(rejected, 1000);
+}
+
+TEST(FuzzParsers, HostileRobotFilesAreOneLineErrorsAtTheirLine) {
+  // The seeds themselves are valid robots; the radian one warns three times (alpha, theta, rpy).
+  std::vector<std::string> warnings;
+  for (const std::string& seed : robot_seeds())
+    EXPECT_NO_THROW(moro::parse_robot(seed, "fuzz.yaml", &warnings)) << escaped(seed);
+  EXPECT_EQ(warnings.size(), 3u);
+  // Each text and the line (counted by hand) of its one fault.
+  const std::vector<std::pair<std::string, int>> cases = {
+      {"angle_unit: deg\njoints:\n  - {type: r, alpha: pi/2}\n", 3},
+      {"angle_unit: deg\njoints:\n  - type: r\n    theta: 2*atan(1)\n", 4},
+      {"angle_unit: deg\njoints:\n  - {type: r, limits: [-pi, 170]}\n", 3},
+      {"joints:\n  - {type: r, a: _pi}\n", 2},
+      {"joints:\n  - {type: r, d: sinh(1)}\n", 2},
+      {"joints:\n  - {type: r, limits: [-1e308, 1e308]}\n", 2},
+      {"joints:\n  - {type: r}\n  - {type: r, com: [0, 0, 1.7e308]}\n", 3},
+      {"joints:\n  - {type: r}\ntool: {xyz: [1e200, 0, 0]}\n", 3},
+      {"joints:\n  - {type: r}\n\nbase:\n  - [1,0,0,0]\n  - [0,1,0,0]\n  - [0,0,1,1e300]\n"
+       "  - [0,0,0,1]\n",
+       7},
+      {"joints:\n  - {type: r}\nbase: [[0.5,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n", 3},
+      {"name: \xff\njoints:\n  - {type: r}\n", 1},
+      {"joints:\n  - {type: r, name: a\xc3\x28}\n", 2},
+      {"joints:\n  - {type: r}\n  - {type: r, name: \"\\u0001\"}\n", 3},
+      {"joints:\n  - {type: r, name: \"x\\ty\"}\n", 2},
+      {"joints:\n  - {type: r, \xff\xfe: 1}\n", 2},
+      {"angle_unit: gr\xc3\n\njoints:\n  - {type: r}\n", 1},
+  };
+  for (const auto& [text, line] : cases) {
+    try {
+      moro::parse_robot(text, "fuzz.yaml");
+      ADD_FAILURE() << "accepted: " << escaped(text);
+    } catch (const moro::RobotFileError& e) {
+      const std::string what = e.what();
+      const std::string prefix = "fuzz.yaml:" + std::to_string(line) + ":";
+      EXPECT_EQ(what.rfind(prefix, 0), 0u) << escaped(what);
+      EXPECT_TRUE(is_one_line_utf8(what)) << escaped(what);
+      EXPECT_LT(what.size(), 400u) << escaped(what);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "unexpected " << typeid(e).name() << ": " << e.what();
+    }
+  }
 }
 
 // n numbers in one of the accepted layouts, then perhaps one byte spoilt.
