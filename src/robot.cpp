@@ -57,8 +57,9 @@ void check_rigid(const Eigen::Matrix4d& T, const std::string& what) {
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > kRigidTol)
     throw std::invalid_argument(
-        what + ": rotation is not orthonormal: |R^T R - I| = " + number_text(err) + " > " +
-        kRigidTolText + " (write entries such as sqrt(2)/2 in full, or use {xyz, rpy})");
+        what +
+        ": expected an orthonormal rotation, got one with |R^T R - I| = " + number_text(err) +
+        " > " + kRigidTolText + " (write entries such as sqrt(2)/2 in full, or use {xyz, rpy})");
   const double det = R.determinant();
   if (det < 0)
     throw std::invalid_argument(what + ": expected a rotation with determinant +1, got " +

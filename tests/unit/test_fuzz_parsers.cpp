@@ -27,7 +27,7 @@ const std::vector<std::string>& robot_seeds() {
       "  - type: revolute\n    alpha: -90\n    d: 0.412\n    limits: [-170, 170]\n"
       "  - type: r\n    alpha: 90\n    d: 0.154\n    com: [0, 0.1, 0]\n"
       "  - type: prismatic\n    theta: -90\n    limits: [0.3, 1.2]\n"
-      "  - {type: r, alpha: -pi/2, name: wrist}\n"
+      "  - {type: r, alpha: -90, name: wrist}\n"
       "base: {xyz: [0, 0, 0.5], rpy: [0, 0, 45]}\n"
       "tool: [[1,0,0,0],[0,1,0,0],[0,0,1,0.1],[0,0,0,1]]\n",
       "joints:\n- type: p\n  d: 0.1+0.05\n  com: [0, 0, -0.05]\n- type: r\n  a: sqrt(2)/2\n  "

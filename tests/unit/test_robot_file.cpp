@@ -149,8 +149,8 @@ TEST(RobotFile, MatrixShapesAndRigidity) {
   expect_error(joints + "base: [[1,0,0,0],[0,1,0],[0,0,1,0],[0,0,0,1]]\n",
                "r.yaml:3:18: ", "base: row 2: expected a list of 4 numbers, got a list of 3");
   expect_error(joints + "tool: 1\n", "r.yaml:3:7: ", "tool: expected a 4x4 matrix");
-  expect_error(joints + "tool: [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n",
-               "r.yaml:3:7: ", "tool: rotation is not orthonormal: |R^T R - I| = 3 > 1e-9");
+  expect_error(joints + "tool: [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n", "r.yaml:3:7: ",
+               "tool: expected an orthonormal rotation, got one with |R^T R - I| = 3 > 1e-9");
   expect_error(joints + "tool: [[1,0,0,0],[0,1,0,0],[0,0,-1,0],[0,0,0,1]]\n", "r.yaml:3:7: ",
                "tool: expected a rotation with determinant +1, got -1 (a reflection)");
   expect_error(joints + "tool: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]\n",
@@ -323,7 +323,8 @@ TEST(RobotFile, NonRigidSaysByHowMuch) {
   const std::string joints = "joints:\n  - {type: r}\n";
   // R = diag(0.5, 1, 1): (R^T R - I)(0,0) = 0.25 - 1, so |R^T R - I| = 0.75.
   expect_error(joints + "base: [[0.5,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n", "r.yaml:3:7: ",
-               "base: rotation is not orthonormal: |R^T R - I| = 0.75 > 1e-9 (write entries");
+               "base: expected an orthonormal rotation, got one with |R^T R - I| = 0.75 > 1e-9 "
+               "(write entries");
   // 0.7071 for sqrt(2)/2: 2 * 0.7071^2 - 1 = 2 * 0.49999041 - 1 = -1.918e-05 (to 4 digits).
   try {
     parse_robot(joints +
@@ -333,8 +334,11 @@ TEST(RobotFile, NonRigidSaysByHowMuch) {
     ADD_FAILURE() << "accepted";
   } catch (const RobotFileError& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.rfind("r.yaml:4:3: tool: rotation is not orthonormal: |R^T R - I| = 1.918", 0),
-              0u)
+    EXPECT_EQ(
+        what.rfind(
+            "r.yaml:4:3: tool: expected an orthonormal rotation, got one with |R^T R - I| = 1.918",
+            0),
+        0u)
         << what;
   }
 }
