@@ -244,7 +244,9 @@ TEST(RobotFile, DegreeAnglesMustNotUsePi) {
       "joints:\n"
       "  - {type: r, a: pi/10, d: 2*pi, alpha: 45+45, theta: sqrt(4)*e, com: [pi, 0, 0]}\n"
       "  - {type: p, limits: [0, pi]}\n"
-      "tool: {xyz: [0, 0, pi]}\n",
+      "tool: {xyz: [0, 0, pi]}\n"
+      "base: [[cos(pi/3), -sin(pi/3), 0, 0], [sin(pi/3), cos(pi/3), 0, 0], [0, 0, 1, 0], "
+      "[0, 0, 0, 1]]\n",
       "r.yaml");
   EXPECT_EQ(r.joint(1).a, M_PI / 10);
   EXPECT_EQ(r.joint(1).d, 2 * M_PI);
@@ -253,6 +255,7 @@ TEST(RobotFile, DegreeAnglesMustNotUsePi) {
   EXPECT_EQ(r.joint(1).com->x(), M_PI);
   EXPECT_EQ(r.joint(2).limits->hi, M_PI);
   EXPECT_EQ(r.tool().translation().z(), M_PI);
+  EXPECT_EQ(r.base().matrix()(1, 0), std::sin(M_PI / 3));  // matrix entries are no angles
 }
 
 TEST(RobotFile, RadianAnglesBeyondTwoPiWarn) {
