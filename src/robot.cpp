@@ -21,7 +21,7 @@ void check_finite(double v, size_t row, const char* field) {
   if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude)
     throw std::invalid_argument(joint_label(row) + " " + field +
                                 ": expected a finite number of magnitude <= " +
-                                number_text(kMaxMagnitude) + ", got " + number_text(v));
+                                kMaxModelMagnitudeText + ", got " + number_text(v));
 }
 }  // namespace
 
@@ -52,7 +52,7 @@ void check_rigid(const Eigen::Matrix4d& T, const std::string& what) {
   const double far = T.topRightCorner<3, 1>().cwiseAbs().maxCoeff();
   if (far > kMaxMagnitude)
     throw std::invalid_argument(what + ": expected a translation of magnitude <= " +
-                                number_text(kMaxMagnitude) + ", got " + number_text(far));
+                                kMaxModelMagnitudeText + ", got " + number_text(far));
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > kRigidTol)

@@ -242,8 +242,8 @@ class Loader {
       fail(node, what + ": " + e.what());
     }
     if (std::abs(v) > kMaxModelMagnitude)
-      fail(node, what + ": expected a number of magnitude <= " + number_text(kMaxModelMagnitude) +
-                     ", got " + number_text(v));
+      fail(node, what + ": expected a number of magnitude <= " + kMaxModelMagnitudeText + ", got " +
+                     number_text(v));
     return v;
   }
 
@@ -413,8 +413,9 @@ void check_single_document(const std::string& text, const std::string& source) {
                          ": expected one YAML document, got more (a second one starts here)");
 }
 
-// What errno says, as the tail of a message: "no such file or directory".
+// What errno says, as the tail of a message: "too many levels of symbolic links".
 std::string error_text(int err) {
+  if (err == ENOENT) return "no such file";  // as docs/cli.md shows it
   std::string text = std::error_code(err, std::generic_category()).message();
   if (!text.empty()) text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
   return text;

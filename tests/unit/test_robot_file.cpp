@@ -290,15 +290,15 @@ TEST(RobotFile, NumbersAreCappedAtTheirPlace) {
   // 1e100 is the cap of every number; the message names the value's own line:column and prints
   // numbers as shortest round-trip text (not a 300-digit %f).
   expect_error("joints:\n  - {type: r, limits: [-1, 1e308]}\n", "r.yaml:2:28: ",
-               "joint 1: limits: expected a number of magnitude <= 1e+100, got 1e+308");
+               "joint 1: limits: expected a number of magnitude <= 1e100, got 1e+308");
   expect_error("joints:\n  - {type: r}\n  - {type: r, com: [0, 1.7e308, 0]}\n", "r.yaml:3:24: ",
-               "joint 2: com: expected a number of magnitude <= 1e+100, got 1.7e+308");
+               "joint 2: com: expected a number of magnitude <= 1e100, got 1.7e+308");
   expect_error("joints:\n  - type: r\n    d: -2e101\n",
-               "r.yaml:3:8: ", "joint 1: d: expected a number of magnitude <= 1e+100, got -2e+101");
+               "r.yaml:3:8: ", "joint 1: d: expected a number of magnitude <= 1e100, got -2e+101");
   expect_error("joints:\n  - {type: r}\nbase: {xyz: [0, 1e200, 0]}\n",
-               "r.yaml:3:17: ", "base: xyz: expected a number of magnitude <= 1e+100, got 1e+200");
+               "r.yaml:3:17: ", "base: xyz: expected a number of magnitude <= 1e100, got 1e+200");
   expect_error("joints:\n  - {type: r}\ntool: [[1,0,0,1e300],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n",
-               "r.yaml:3:15: ", "tool: row 1: expected a number of magnitude <= 1e+100");
+               "r.yaml:3:15: ", "tool: row 1: expected a number of magnitude <= 1e100");
   expect_error("angle_unit: deg\njoints:\n  - {type: r, theta: 9e307*10}\n",
                "r.yaml:3:22: ", "joint 1: theta: expected a finite number, got '9e307*10' = inf");
   try {
@@ -318,7 +318,7 @@ TEST(RobotFile, NumbersAreCappedAtTheirPlace) {
     ADD_FAILURE() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
-              "joint 1 com: expected a finite number of magnitude <= 1e+100, got 1.7e+308");
+              "joint 1 com: expected a finite number of magnitude <= 1e100, got 1.7e+308");
   }
 }
 
@@ -441,7 +441,7 @@ TEST(RobotFile, LoadFromFiles) {
 
   expect_load_error(dir.path.string(), ": expected a robot file, got a directory");
   expect_load_error((dir.path / "missing.yaml").string(),
-                    ": cannot read the robot file: no such file or directory");
+                    ": cannot read the robot file: no such file");
   expect_load_error(dir.write("empty.yaml", ""),
                     ": expected a robot description, got an empty file");
 }
@@ -528,7 +528,7 @@ TEST(RobotFile, UnreadablePathsSayWhy) {
   fs::create_directory_symlink(dir.path, link);
   expect_load_error(link.string(), ": expected a robot file, got a directory");
   expect_load_error((dir.path / "nope" / "x.yaml").string(),
-                    ": cannot read the robot file: no such file or directory");
+                    ": cannot read the robot file: no such file");
   expect_load_error((dir.write("f.yaml", "x") + "/x.yaml"),
                     ": cannot read the robot file: not a directory");
 }
