@@ -70,8 +70,11 @@ inline double uniform01(std::mt19937_64& rng) {
 Eigen::MatrixXd lost_directions_at(Evaluator& ev, const Eigen::VectorXd& q, std::uint64_t seed);
 
 // Geometric facts that hold at q but not at a nearby regular configuration.
-std::vector<std::string> geometric_facts(Evaluator& ev, const Eigen::VectorXd& q,
-                                         std::uint64_t seed);
+std::vector<GeometricFact> geometric_facts(Evaluator& ev, const Eigen::VectorXd& q,
+                                           std::uint64_t seed);
+
+// Orders facts most characteristic of a family first (see SingularFamily::geometry).
+void rank_facts(std::vector<GeometricFact>& facts, const std::vector<int>& depends_on);
 
 // Every value x of joint j in its range with rank <= k at q (q_j replaced by x), sorted.
 std::vector<double> solve_joint(Evaluator& ev, Eigen::VectorXd q, int j, int k, int scan = 256);

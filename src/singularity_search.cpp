@@ -1,5 +1,6 @@
 // The singularity search: seeded starts projected onto the singular set, each landing point
 // classified by the joints its singularity depends on, then grouped into families.
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -23,6 +24,88 @@ struct Landing {
   std::vector<int> depends_on, independent_of;
 };
 
+// Radians are the unit of every step below; a prismatic joint's steps are scaled by its range
+// (range width / 2 pi), so that a step means the same fraction of the range for both types.
+double joint_scale(const Evaluator& ev, int j) {
+  if (ev.robot().is_revolute(j)) return 1.0;
+  const Limits r = ev.range(j);
+  const double w = (r.hi - r.lo) / (2 * M_PI);
+  return w > 0 && std::isfinite(w) ? w : 1.0;
+}
+
+// The work the search may do, in Jacobian evaluations weighted by the joint count (the cost of
+// one is about proportional to n): deterministic, unlike a time limit. Generous for arms of up
+// to ~20 joints (where no default search comes near it); for 100 joints it bounds the search to
+// a few seconds.
+struct Budget {
+  double used = 0;
+  double limit = 1e7;
+  int n = 1;
+  void spend(double jacobians) { used += jacobians * n; }
+  bool exhausted() const { return used >= limit; }
+};
+
+// Gauss-Newton on the entries of U2^T Jt V2, as Evaluator::project, with the trust region of
+// about a radian measured in scaled joint units (joint_scale). Returns the iterations taken.
+int project_scaled(Evaluator& ev, Eigen::VectorXd& q, int k, const std::vector<bool>& free,
+                   Budget& budget, int max_iter = 60) {
+  const int mm = ev.m(), nn = ev.n();
+  if (k >= std::min(mm, nn)) return 0;
+  const double h = 1e-6;
+  int nfree = 0;
+  for (bool f : free) nfree += f;
+  Eigen::VectorXd scale(nn);
+  for (int j = 1; j <= nn; ++j) scale(j - 1) = joint_scale(ev, j);
+  Eigen::MatrixXd C((mm - k) * (nn - k), nn);
+  Eigen::VectorXd c((mm - k) * (nn - k)), qt(nn);
+  auto relative = [&](const Eigen::VectorXd& x) {
+    const Eigen::VectorXd& sv = ev.sigmas(x);
+    return sv(0) > 0 ? sv(k) / sv(0) : 0.0;
+  };
+  double best = relative(q);
+  int it = 0;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  for (; it < max_iter && best > 1e-15; ++it) {
+    budget.spend(2.0 * nfree + 10);
+    svd.compute(ev.task_J(q), Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::MatrixXd U2 = svd.matrixU().rightCols(mm - k);
+    const Eigen::MatrixXd V2 = svd.matrixV().rightCols(nn - k);
+    const Eigen::MatrixXd block = U2.transpose() * ev.task_J(q) * V2;
+    c = Eigen::Map<const Eigen::VectorXd>(block.data(), block.size());
+    C.setZero();
+    const Eigen::MatrixXd U2t = U2.transpose();
+    for (int j = 0; j < nn; ++j) {
+      if (!free[static_cast<size_t>(j)]) continue;
+      qt = q;
+      qt(j) += h;
+      const Eigen::MatrixXd Jp = U2t * ev.task_J(qt);
+      qt(j) -= 2 * h;
+      const Eigen::MatrixXd dblock = (Jp - U2t * ev.task_J(qt)) * V2 / (2 * h);
+      // In scaled units: d/d(q_j / scale_j).
+      C.col(j) = Eigen::Map<const Eigen::VectorXd>(dblock.data(), dblock.size()) * scale(j);
+    }
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(C);
+    cod.setThreshold(1e-10);
+    Eigen::VectorXd step = -cod.solve(c);
+    const double len = step.norm();
+    if (!(len > 0) || !std::isfinite(len)) break;
+    if (len > 0.5) step *= 0.5 / len;
+    step = step.cwiseProduct(scale);
+    bool accepted = false;
+    for (int ls = 0; ls < 8 && !accepted; ++ls, step *= 0.5) {
+      for (int j = 0; j < nn; ++j) qt(j) = ev.normalise(j + 1, q(j) + step(j));
+      const double v = relative(qt);
+      if (v < best) {
+        best = v;
+        q = qt;
+        accepted = true;
+      }
+    }
+    if (!accepted) break;
+  }
+  return it;
+}
+
 // A generator per purpose and index, so that every decision is reproducible from the seed alone.
 std::mt19937_64 stream(std::uint64_t seed, std::uint64_t purpose, std::uint64_t index) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
@@ -33,15 +116,18 @@ std::mt19937_64 stream(std::uint64_t seed, std::uint64_t purpose, std::uint64_t 
 
 // Joint j is independent at q if moving it alone to any of several seeded values within its
 // range keeps the rank at or below rank(q): the singular set is a cylinder along q_j there.
-void classify(Evaluator& ev, Landing& p, std::mt19937_64 rng) {
+// Four probes per joint up to 12 joints, two beyond (the cost is n probes per landing).
+void classify(Evaluator& ev, Landing& p, std::mt19937_64 rng, Budget& budget) {
   p.rank = ev.rank_at(p.q);
   p.depends_on.clear();
   p.independent_of.clear();
+  const int probes = ev.n() <= 12 ? 4 : 2;
+  budget.spend(1.0 + probes * ev.n());
   for (int j = 1; j <= ev.n(); ++j) {
     const Limits r = ev.range(j);
     bool independent = true;
     Eigen::VectorXd qt = p.q;
-    for (int t = 0; t < 4 && independent; ++t) {
+    for (int t = 0; t < probes && independent; ++t) {
       qt(j - 1) = r.lo + uniform01(rng) * (r.hi - r.lo);
       independent = ev.level(qt, p.rank) <= 1;
     }
@@ -55,7 +141,7 @@ bool dependence_is_local(Evaluator& ev, const Landing& p) {
   for (int j : p.depends_on)
     for (double delta : {1e-4, -1e-4}) {
       Eigen::VectorXd qt = p.q;
-      qt(j - 1) = ev.normalise(j, qt(j - 1) + delta);
+      qt(j - 1) = ev.normalise(j, qt(j - 1) + delta * joint_scale(ev, j));
       if (qt(j - 1) == p.q(j - 1) || ev.level(qt, p.rank) <= 1) return false;
     }
   return true;
@@ -107,7 +193,8 @@ bool belongs(Evaluator& ev, const Eigen::VectorXd& q, const std::vector<int>& D,
 
 // The (q_j, q_l) curve of a two-joint family, by a grid over each joint solving for the other;
 // or, when no grid value has a solution, the isolated points the projections reach.
-void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>& members) {
+void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>& members,
+                   Budget& budget) {
   const int j = f.depends_on[0], l = f.depends_on[1], k = f.rank;
   const Eigen::VectorXd& q0 = f.examples.front();
   const int G = 24;
@@ -120,6 +207,7 @@ void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>&
       Eigen::VectorXd q = q0;
       q(a - 1) = r.lo + (i + 0.5) * (r.hi - r.lo) / G;
       bool hit = false;
+      budget.spend(200);
       for (double x : detail::solve_joint(ev, q, b, k, 128)) {
         q(b - 1) = x;
         if (belongs(ev, q, f.depends_on, k)) {
@@ -146,7 +234,7 @@ void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>&
       Eigen::VectorXd q = q0;
       q(j - 1) = ev.range(j).lo + (a + 0.5) * (ev.range(j).hi - ev.range(j).lo) / S;
       q(l - 1) = ev.range(l).lo + (b + 0.5) * (ev.range(l).hi - ev.range(l).lo) / S;
-      ev.project(q, k, free);
+      project_scaled(ev, q, k, free, budget);
       if (on_singular_set(ev, q, k)) candidates.push_back(q);
     }
   std::vector<Eigen::Vector2d> pts;
@@ -166,8 +254,48 @@ void two_joint_set(Evaluator& ev, SingularFamily& f, const std::vector<Landing>&
   f.points = std::move(pts);
 }
 
+// Every root of joint j (a one-joint family: the other joints are free) that belongs to the
+// family, from several bases: an example may sit where another family crosses, and a root of
+// ours closer to that family's root than the scan step (e.g. the Puma's elbow q3 = -1.52382 next
+// to a shoulder root at -1.49411 when q2 ~ pi/2) is then not seen from there.
+std::vector<double> one_joint_values(Evaluator& ev, const SingularFamily& f, std::uint64_t seed,
+                                     Budget& budget) {
+  const int j = f.depends_on[0], k = f.rank;
+  std::vector<Eigen::VectorXd> bases;
+  for (size_t e = 0; e < f.examples.size() && e < 2; ++e) bases.push_back(f.examples[e]);
+  std::mt19937_64 rng = stream(seed, 4, static_cast<std::uint64_t>(j));
+  for (int b = 0; b < 2; ++b) {
+    Eigen::VectorXd q = f.examples.front();
+    for (int i : f.independent_of) {
+      const Limits r = ev.range(i);
+      q(i - 1) = r.lo + uniform01(rng) * (r.hi - r.lo);
+    }
+    bases.push_back(q);
+  }
+  std::vector<double> found;
+  for (const Eigen::VectorXd& base : bases) {
+    if (budget.exhausted() && !found.empty()) break;
+    budget.spend(400);
+    Eigen::VectorXd q = base;
+    for (double x : detail::solve_joint(ev, q, j, k)) {
+      q(j - 1) = x;
+      budget.spend(2.0 * ev.n());
+      if (belongs(ev, q, f.depends_on, k)) found.push_back(x);
+    }
+  }
+  // The examples' own values are roots by construction (they were classified on this family).
+  for (const Eigen::VectorXd& q : f.examples) found.push_back(detail::snap_value(ev, j, q(j - 1)));
+  std::sort(found.begin(), found.end());
+  std::vector<double> out;
+  for (double x : found)
+    if (out.empty() || wrapped_distance(ev, j, x, out.back()) > 1e-7) out.push_back(x);
+  if (ev.wraps(j) && out.size() > 1 && wrapped_distance(ev, j, out.front(), out.back()) < 1e-7)
+    out.erase(out.begin());
+  return out;
+}
+
 SingularFamily build_family(Evaluator& ev, const Key& key, const std::vector<Landing>& members,
-                            std::uint64_t seed) {
+                            std::uint64_t seed, Budget& budget) {
   SingularFamily f;
   f.rank = key.first;
   f.depends_on = key.second;
@@ -177,18 +305,13 @@ SingularFamily build_family(Evaluator& ev, const Key& key, const std::vector<Lan
     if (f.examples.size() < 5 && dependence_is_local(ev, p)) f.examples.push_back(p.q);
   if (f.examples.empty()) f.examples.push_back(members.front().q);
   if (f.depends_on.size() == 1) {
-    // Roots of other families at this example's values of the other joints are not ours.
-    Eigen::VectorXd q = f.examples.front();
-    const int j = f.depends_on[0];
-    for (double x : detail::solve_joint(ev, q, j, f.rank)) {
-      q(j - 1) = x;
-      if (belongs(ev, q, f.depends_on, f.rank)) f.values.push_back(x);
-    }
-  } else if (f.depends_on.size() == 2) {
-    two_joint_set(ev, f, members);
+    f.values = one_joint_values(ev, f, seed, budget);
+  } else if (f.depends_on.size() == 2 && !budget.exhausted()) {
+    two_joint_set(ev, f, members, budget);
   }
   f.lost_directions = detail::lost_directions_at(ev, f.examples.front(), seed);
   f.geometry = detail::geometric_facts(ev, f.examples.front(), seed);
+  detail::rank_facts(f.geometry, f.depends_on);
   return f;
 }
 
@@ -199,12 +322,13 @@ bool key_order(const Key& a, const Key& b) {
 }
 
 using Groups = std::map<Key, std::vector<Landing>, decltype(&key_order)>;
+using Meets = std::map<Key, std::vector<Key>, decltype(&key_order)>;
 
 // Where two families cross, sigma_r vanishes like a product of the distances to them: a landing
 // within ~1e-7 of both is singular to round-off and seems to depend on the joints of both. Such a
 // landing moves into a family of fewer joints when a projection moving only that family's joints
 // lands on it nearby.
-void absorb_near_crossings(Evaluator& ev, Groups& groups) {
+void absorb_near_crossings(Evaluator& ev, Groups& groups, Budget& budget) {
   std::vector<Key> keys;
   for (const auto& g : groups) keys.push_back(g.first);
   for (const Key& G : keys) {
@@ -224,12 +348,15 @@ void absorb_near_crossings(Evaluator& ev, Groups& groups) {
         Landing near = p;
         for (int j : G.second)
           if (!free[static_cast<size_t>(j - 1)])
-            near.q(j - 1) = ev.normalise(j, near.q(j - 1) + (near.q(j - 1) < 0 ? 0.1 : -0.1));
+            near.q(j - 1) = ev.normalise(
+                j, near.q(j - 1) + (near.q(j - 1) < 0 ? 0.1 : -0.1) * joint_scale(ev, j));
         const Eigen::VectorXd start = near.q;
-        ev.project(near.q, F.first, free);
-        if ((near.q - start).cwiseAbs().maxCoeff() > 1e-3 ||
-            !belongs(ev, near.q, F.second, F.first))
-          continue;
+        project_scaled(ev, near.q, F.first, free, budget);
+        bool moved = false;
+        for (int j = 1; j <= ev.n(); ++j)
+          moved = moved || std::abs(near.q(j - 1) - start(j - 1)) > 1e-3 * joint_scale(ev, j);
+        budget.spend(2.0 * ev.n());
+        if (moved || !belongs(ev, near.q, F.second, F.first)) continue;
         near.rank = F.first;
         near.depends_on = F.second;
         near.independent_of = groups[F].front().independent_of;
@@ -242,6 +369,36 @@ void absorb_near_crossings(Evaluator& ev, Groups& groups) {
   }
   for (auto it = groups.begin(); it != groups.end();)
     it = it->second.empty() ? groups.erase(it) : std::next(it);
+}
+
+// The families of rank `rank` next to a point p where the rank is lower: small seeded steps
+// away from p, each projected back onto the set of rank <= `rank` and classified. Landings that
+// reach that rank join their groups; their keys are returned.
+std::vector<Key> families_near(Evaluator& ev, const Landing& p, int rank, Groups& groups,
+                               std::uint64_t seed, std::uint64_t index, Budget& budget) {
+  std::vector<Key> meets;
+  const std::vector<bool> all(static_cast<size_t>(ev.n()), true);
+  std::mt19937_64 rng = stream(seed, 2, index);
+  for (int t = 0; t < 4 && !(budget.exhausted() && t > 0); ++t) {
+    Landing near;
+    near.q = p.q;
+    for (int j = 1; j <= ev.n(); ++j)
+      near.q(j - 1) =
+          ev.normalise(j, near.q(j - 1) + 0.05 * joint_scale(ev, j) * (2 * uniform01(rng) - 1));
+    project_scaled(ev, near.q, rank, all, budget);
+    if (!on_singular_set(ev, near.q, rank) || ev.rank_at(near.q) != rank) continue;
+    classify(ev, near, stream(seed, 3, index * 4 + static_cast<std::uint64_t>(t)), budget);
+    const Key nk{near.rank, near.depends_on};
+    if (std::find(meets.begin(), meets.end(), nk) == meets.end()) meets.push_back(nk);
+    groups[nk].push_back(std::move(near));
+  }
+  return meets;
+}
+
+void add_meets(Meets& m, const Key& key, const std::vector<Key>& meets) {
+  auto& list = m[key];
+  for (const Key& nk : meets)
+    if (std::find(list.begin(), list.end(), nk) == list.end()) list.push_back(nk);
 }
 
 }  // namespace
@@ -258,60 +415,88 @@ SearchResult search_singularities(const Robot& robot, const SearchOptions& opts)
   const int k = out.rank_max - 1;  // the rank on the singular set
   if (k < 0) return out;
   const std::vector<bool> all(static_cast<size_t>(robot.dof()), true);
+  Budget budget;
+  budget.n = std::max(1, robot.dof());
 
   Groups groups(&key_order);
   Groups lower(&key_order);
-  std::map<Key, std::vector<Key>, decltype(&key_order)> lower_meets(&key_order);
+  Meets lower_meets(&key_order);
   std::mt19937_64 starts(opts.seed);
   for (int s = 0; s < opts.samples; ++s) {
+    if (budget.exhausted()) break;
+    ++out.started;
     if (opts.progress && s % 8 == 0) opts.progress(static_cast<double>(s) / opts.samples);
     Landing p;
     p.q = random_configuration(robot, starts);
-    ev.project(p.q, k, all);
+    project_scaled(ev, p.q, k, all, budget);
     if (!on_singular_set(ev, p.q, k)) continue;
     ++out.converged;
-    classify(ev, p, stream(opts.seed, 1, static_cast<std::uint64_t>(s)));
+    classify(ev, p, stream(opts.seed, 1, static_cast<std::uint64_t>(s)), budget);
     if (p.rank == k) {
       groups[{p.rank, p.depends_on}].push_back(std::move(p));
       continue;
     }
     // The rank drops further here: where families meet, unless no family of rank k is near.
-    std::vector<Key> meets;
-    std::mt19937_64 rng = stream(opts.seed, 2, static_cast<std::uint64_t>(s));
-    for (int t = 0; t < 4; ++t) {
-      Landing near;
-      near.q = p.q;
-      for (int j = 1; j <= robot.dof(); ++j)
-        near.q(j - 1) = ev.normalise(j, near.q(j - 1) + 0.05 * (2 * uniform01(rng) - 1));
-      ev.project(near.q, k, all);
-      if (!on_singular_set(ev, near.q, k) || ev.rank_at(near.q) != k) continue;
-      classify(ev, near, stream(opts.seed, 3, static_cast<std::uint64_t>(s * 4 + t)));
-      const Key nk{near.rank, near.depends_on};
-      if (std::find(meets.begin(), meets.end(), nk) == meets.end()) meets.push_back(nk);
-      groups[nk].push_back(std::move(near));
-    }
+    const std::vector<Key> meets =
+        families_near(ev, p, k, groups, opts.seed, static_cast<std::uint64_t>(s), budget);
     const Key key{p.rank, p.depends_on};
     if (meets.empty()) {
       groups[key].push_back(std::move(p));
     } else {
       lower[key].push_back(std::move(p));
-      auto& m = lower_meets[key];
-      for (const Key& nk : meets)
-        if (std::find(m.begin(), m.end(), nk) == m.end()) m.push_back(nk);
+      add_meets(lower_meets, key, meets);
     }
   }
-  absorb_near_crossings(ev, groups);
+  out.budget_exhausted = budget.exhausted();
+  absorb_near_crossings(ev, groups, budget);
+
+  // Strata of lower rank: from the examples of each family (and then of each stratum found),
+  // project onto the set where the rank is one lower. Random starts almost never land there
+  // (e.g. a 7-joint arm's rank-4 set has a higher codimension than its rank-5 families).
   std::vector<Key> order;
-  for (auto& [key, members] : groups) {
-    out.families.push_back(build_family(ev, key, members, opts.seed));
-    order.push_back(key);
+  for (const auto& g : groups) order.push_back(g.first);
+  {
+    std::vector<std::pair<Key, Eigen::VectorXd>> frontier;
+    for (const auto& [key, members] : groups)
+      for (size_t i = 0; i < members.size() && i < 3; ++i) frontier.emplace_back(key, members[i].q);
+    std::uint64_t index = 1u << 20;
+    Groups near_groups(&key_order);
+    while (!frontier.empty() && !budget.exhausted()) {
+      std::vector<std::pair<Key, Eigen::VectorXd>> next;
+      for (const auto& [from, q0] : frontier) {
+        if (budget.exhausted()) break;
+        const int r = from.first - 1;
+        if (r < 0) continue;
+        Landing p;
+        p.q = q0;
+        project_scaled(ev, p.q, r, all, budget);
+        if (!on_singular_set(ev, p.q, r) || ev.rank_at(p.q) != r) continue;
+        classify(ev, p, stream(opts.seed, 5, index), budget);
+        const Key key{p.rank, p.depends_on};
+        // Meets: families of rank k near p (found again, not added to the families).
+        std::vector<Key> meets = families_near(ev, p, k, near_groups, opts.seed, index++, budget);
+        if (std::find(meets.begin(), meets.end(), from) == meets.end() && from.first == k)
+          meets.push_back(from);
+        const bool fresh = lower.find(key) == lower.end();
+        if (lower[key].size() < 5) lower[key].push_back(p);
+        add_meets(lower_meets, key, meets);
+        if (fresh) next.emplace_back(key, p.q);
+      }
+      frontier = std::move(next);
+    }
   }
+
+  for (auto& [key, members] : groups)
+    out.families.push_back(build_family(ev, key, members, opts.seed, budget));
   for (auto& [key, members] : lower) {
-    SingularFamily f = build_family(ev, key, members, opts.seed);
-    for (const Key& nk : lower_meets[key])
-      f.meets.push_back(
-          static_cast<int>(std::find(order.begin(), order.end(), nk) - order.begin()));
+    SingularFamily f = build_family(ev, key, members, opts.seed, budget);
+    // Against the final family list (after absorb_near_crossings): only families that exist.
+    for (const Key& nk : lower_meets[key]) {
+      const auto it = std::find(order.begin(), order.end(), nk);
+      if (it != order.end()) f.meets.push_back(static_cast<int>(it - order.begin()));
+    }
     std::sort(f.meets.begin(), f.meets.end());
+    f.meets.erase(std::unique(f.meets.begin(), f.meets.end()), f.meets.end());
     out.intersections.push_back(std::move(f));
   }
   if (opts.progress) opts.progress(1.0);

@@ -49,7 +49,30 @@ SingularityCheck check_singularity(const Robot& robot, const Eigen::VectorXd& q,
 
 // A geometric fact that holds at a family's example but not at nearby regular configurations,
 // e.g. "axes 4 and 6 collinear" (axis i: the line of joint i, z_{i-1} through o_{i-1}).
-using GeometricFact = std::string;
+struct GeometricFact {
+  enum class Kind {
+    TargetOnAxis,   // joints {i}: the target point on axis i
+    AxesCollinear,  // joints {i, j}
+    AxesParallel,   // joints {i, j} (not collinear)
+    AxesIntersect,  // joints {i, j}
+    TargetInPlane,  // joints {i, j}: the target point in the plane of axes i and j
+    AxesCoplanar,   // joints {i, j, l}
+    PointOnAxis,    // joints {i, a, a + 1}: where axes a, a + 1 cross (a wrist point), on axis i
+    PointInPlane,   // joints {i, j, a, a + 1}: that point in the plane of axes i and j
+    DirectionsParallel,  // joints {i, j}: the directions of two joints, one prismatic
+  };
+  Kind kind = Kind::AxesParallel;
+  std::vector<int> joints;  // 1-based joints whose axes (or directions) the fact is about
+  double measure = 0;       // how far from exact at the example (dimensionless, <= 1e-8)
+  // The joints whose motion changes whether the fact holds (the ones between the axes, or after
+  // the axis for the target point): what the ranking compares with a family's depends_on.
+  std::vector<int> moved_by;
+  bool tool = true;  // the target point is the tool origin
+};
+
+// "axes 4 and 6 collinear", "the tool origin on axis 1" ("the target point" for a --link/--com
+// target).
+std::string describe(const GeometricFact& fact);
 
 // A connected kind of singularity: the set where the rank is `rank` and the condition involves
 // exactly the joints `depends_on`.
@@ -64,9 +87,13 @@ struct SingularFamily {
   std::vector<Eigen::Vector2d> points;
   std::vector<Eigen::VectorXd> examples;  // up to five, each singular in check_singularity
   Eigen::MatrixXd lost_directions;        // at examples[0], as in SingularityCheck
-  std::vector<GeometricFact> geometry;    // at examples[0]
-  int hits = 0;                           // search starts that converged onto this family
-  std::vector<int> meets;                 // for intersections: indices of the families that meet
+  // At examples[0], most characteristic first: facts whose moved_by is the family's depends_on,
+  // then fewer joints, then the stronger coincidence; facts implied by another are left out.
+  std::vector<GeometricFact> geometry;
+  int hits = 0;  // search starts that converged onto this family
+  // For intersections (rank below the families'): 0-based indices into SearchResult::families
+  // of the families that meet there, each valid.
+  std::vector<int> meets;
 };
 
 struct SearchOptions {
@@ -79,11 +106,15 @@ struct SearchOptions {
 
 struct SearchResult {
   int rank_max = 0;
-  std::vector<Limits> ranges;  // the range searched per joint (limits, or the assumed range)
-  std::vector<bool> assumed;   // range[i] not from the file's limits
-  int converged = 0;           // starts that reached the singular set
-  std::vector<SingularFamily> families;       // stable order: rank desc, then depends_on
-  std::vector<SingularFamily> intersections;  // where families meet and the rank drops further
+  std::vector<Limits> ranges;     // the range searched per joint (limits, or the assumed range)
+  std::vector<bool> assumed;      // range[i] not from the file's limits
+  int started = 0;                // starts made: samples, unless the work budget ran out first
+  bool budget_exhausted = false;  // the work budget (about n x 1e7 / n Jacobians) was spent
+  int converged = 0;              // starts that reached the singular set
+  std::vector<SingularFamily> families;  // stable order: rank desc, then depends_on
+  // Where families meet and the rank drops further (each with its own rank), and lower-rank
+  // strata found from those; stable order: rank desc, then depends_on.
+  std::vector<SingularFamily> intersections;
 };
 
 // Explores the joint space within the ranges from `samples` seeded starts, converges each onto
@@ -92,7 +123,9 @@ struct SearchResult {
 SearchResult search_singularities(const Robot& robot, const SearchOptions& opts);
 
 // "q5 = 0", "q2 ∈ {0, π}", "(q2, q3) ∈ {(0, 0), (π, π)}", "condition on q2, q3" (radians, or
-// degrees for revolute joints when `degrees`).
+// degrees for revolute joints when `degrees`). Families of three or more joints whose first
+// geometric fact is moved by exactly their joints are described by it: "the tool origin on
+// axis 1 (q2, q3, q4)"; else "condition on q2, q3, q4".
 std::string describe(const Robot& robot, const SingularFamily& family, bool degrees);
 
 }  // namespace moro

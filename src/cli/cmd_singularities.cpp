@@ -24,7 +24,21 @@ struct SingularityCliOptions : AnalysisOptions {
   std::uint64_t seed = 1;
   bool fail_if_singular = false;
   bool timing = false;
+  bool verbose = false;
 };
+
+// The geometric facts shown by default: the most characteristic few (the library ranks them).
+constexpr size_t kShownFacts = 3;
+
+std::vector<std::string> fact_texts(const std::vector<GeometricFact>& facts, size_t limit) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < facts.size() && i < limit; ++i) out.push_back(describe(facts[i]));
+  return out;
+}
+
+std::string plural(size_t count, const std::string& one, const std::string& many) {
+  return std::to_string(count) + " " + (count == 1 ? one : many);
+}
 
 std::string joint_name(int j) {
   return "q" + std::to_string(j);
@@ -123,7 +137,7 @@ void progress_bar(double fraction) {
 }
 
 void write_family_json(JsonWriter& w, const Robot& robot, const SingularFamily& f, bool deg,
-                       const std::vector<std::string>& rows) {
+                       const std::vector<std::string>& rows, bool verbose) {
   w.begin_object().key("description").value(describe(robot, f, deg));
   w.key("rank").value(f.rank).key("depends_on").integers(f.depends_on);
   w.key("independent_of").integers(f.independent_of);
@@ -151,15 +165,17 @@ void write_family_json(JsonWriter& w, const Robot& robot, const SingularFamily& 
   for (const Eigen::VectorXd& q : f.examples) w.vector(shown(robot, deg, q));
   w.end_array();
   w.key("lost_directions").columns(f.lost_directions).key("lost_directions_rows").strings(rows);
-  w.key("geometry").strings(f.geometry).key("hits").value(f.hits).end_object();
+  w.key("geometry").strings(fact_texts(f.geometry, kShownFacts));
+  if (verbose) w.key("geometry_all").strings(fact_texts(f.geometry, f.geometry.size()));
+  w.key("hits").value(f.hits).end_object();
 }
 
 std::string family_table(const Robot& robot, const SingularFamily& f, const std::string& title,
-                         bool deg, int p, const std::vector<std::string>& rows) {
+                         bool deg, int p, const std::vector<std::string>& rows, bool verbose) {
   std::string s = title + ": " + describe(robot, f, deg) + "\n";
   s += "  rank " + std::to_string(f.rank) + "; depends on " + joints_text(f.depends_on) +
-       "; independent of " + joints_text(f.independent_of) + "   (" + std::to_string(f.hits) +
-       " starts)\n";
+       "; independent of " + joints_text(f.independent_of) + "   (" +
+       plural(static_cast<size_t>(f.hits), "start", "starts") + ")\n";
   if (!f.meets.empty()) {
     std::vector<int> meets;
     for (int i : f.meets) meets.push_back(i + 1);
@@ -176,7 +192,7 @@ std::string family_table(const Robot& robot, const SingularFamily& f, const std:
   if (f.depends_on.size() == 2) {
     const auto& pts = f.curve.empty() ? f.points : f.curve;
     s += "  " + std::string(f.curve.empty() ? "points" : "curve") + " (" +
-         joints_text(f.depends_on) + "): " + std::to_string(pts.size()) + " points\n";
+         joints_text(f.depends_on) + "): " + plural(pts.size(), "point", "points") + "\n";
     for (size_t i = 0; i < pts.size() && i < 12; ++i)
       s += "    " + table_number(shown(robot, deg, f.depends_on[0], pts[i](0)), p) + ", " +
            table_number(shown(robot, deg, f.depends_on[1], pts[i](1)), p) + "\n";
@@ -184,7 +200,12 @@ std::string family_table(const Robot& robot, const SingularFamily& f, const std:
   }
   for (const Eigen::VectorXd& q : f.examples)
     s += "  example: " + format_vector(shown(robot, deg, q), p) + "\n";
-  for (const std::string& g : f.geometry) s += "  geometry: " + g + "\n";
+  const size_t shown_facts = verbose ? f.geometry.size() : kShownFacts;
+  for (const std::string& g : fact_texts(f.geometry, shown_facts)) s += "  geometry: " + g + "\n";
+  if (f.geometry.size() > shown_facts)
+    s += "  (" +
+         plural(f.geometry.size() - shown_facts, "more geometric fact", "more geometric facts") +
+         " with --verbose)\n";
   if (f.lost_directions.cols()) {
     std::vector<std::string> cols;
     for (Eigen::Index i = 0; i < f.lost_directions.cols(); ++i)
@@ -229,6 +250,8 @@ void run_search(const SingularityCliOptions& o) {
     else
       w.key("relative_tolerance").value(so.singularity.relative_tolerance);
     w.key("seed").value(static_cast<unsigned long>(o.seed)).key("samples").value(o.samples);
+    w.key("started").value(r.started);
+    if (r.budget_exhausted) w.key("budget_exhausted").value(true);
     w.key("converged").value(r.converged).key("ranges").begin_array();
     for (int j = 1; j <= robot.dof(); ++j) {
       const Limits& l = r.ranges[static_cast<size_t>(j - 1)];
@@ -237,20 +260,24 @@ void run_search(const SingularityCliOptions& o) {
       w.key("assumed").value(static_cast<bool>(r.assumed[static_cast<size_t>(j - 1)])).end_object();
     }
     w.end_array().key("families").begin_array();
-    for (const SingularFamily& f : r.families) write_family_json(w, robot, f, deg, rows);
+    for (const SingularFamily& f : r.families) write_family_json(w, robot, f, deg, rows, o.verbose);
     w.end_array().key("intersections").begin_array();
-    for (const SingularFamily& f : r.intersections) write_family_json(w, robot, f, deg, rows);
+    for (const SingularFamily& f : r.intersections)
+      write_family_json(w, robot, f, deg, rows, o.verbose);
     w.end_array();
     if (o.timing) w.key("time_s").value(seconds);
     w.end_object().end_line();
   } else {
-    s += "robot: " + name + " (" + std::to_string(robot.dof()) + " joints)   task: " + o.task.task +
-         "   rank_max: " + std::to_string(r.rank_max) + "\n";
+    s += "robot: " + name + " (" + plural(static_cast<size_t>(robot.dof()), "joint", "joints") +
+         ")   task: " + o.task.task + "   rank_max: " + std::to_string(r.rank_max) + "\n";
     if (!so.singularity.target.is_tool)
       s += "target: " + describe_target(so.singularity.target, p) + "\n";
-    s += "searched " + std::to_string(o.samples) + " seeded starts (seed " +
-         std::to_string(o.seed) + ") within the joint ranges; " + std::to_string(r.converged) +
-         " reached the singular set\n";
+    s += "searched " + plural(static_cast<size_t>(r.started), "seeded start", "seeded starts") +
+         " (seed " + std::to_string(o.seed) + ") within the joint ranges; " +
+         std::to_string(r.converged) + " reached the singular set\n";
+    if (r.budget_exhausted)
+      s += "  the work budget ran out after " + std::to_string(r.started) + " of " +
+           std::to_string(o.samples) + " starts (large arm)\n";
     for (int j = 1; j <= robot.dof(); ++j)
       if (r.assumed[static_cast<size_t>(j - 1)])
         s += "  q" + std::to_string(j) + " has no limits: searched [" +
@@ -259,18 +286,18 @@ void run_search(const SingularityCliOptions& o) {
     s += std::to_string(r.families.size()) + " famil" + (r.families.size() == 1 ? "y" : "ies") +
          "\n";
     for (size_t i = 0; i < r.families.size(); ++i)
-      s += "\n" +
-           family_table(robot, r.families[i], "family " + std::to_string(i + 1), deg, p, rows);
+      s += "\n" + family_table(robot, r.families[i], "family " + std::to_string(i + 1), deg, p,
+                               rows, o.verbose);
     for (size_t i = 0; i < r.intersections.size(); ++i)
       s += "\n" + family_table(robot, r.intersections[i], "intersection " + std::to_string(i + 1),
-                               deg, p, rows);
+                               deg, p, rows, o.verbose);
     s += "\ntime: " + table_number(seconds, 3) + " s\n";  // tables are for people: always timed
   }
   out.commit();
   out.flush();
   if (o.fail_if_singular && !r.families.empty())
-    throw CheckFailed(std::to_string(r.families.size()) +
-                      " singular families within the joint ranges (--fail-if-singular)");
+    throw CheckFailed(plural(r.families.size(), "singular family", "singular families") +
+                      " within the joint ranges (--fail-if-singular)");
 }
 
 }  // namespace
@@ -301,6 +328,9 @@ void add_singularities(CLI::App& app, Registry& registry) {
       ->capture_default_str();
   sub->add_flag("--fail-if-singular", o->fail_if_singular,
                 "exit 1 if a configuration is singular (with --search: if any family is found)");
+  sub->add_flag("--verbose", o->verbose,
+                "--search: list every geometric fact of a family (default: the 3 most telling; "
+                "JSON adds geometry_all)");
   sub->add_flag(
       "--timing", o->timing,
       "--search: add the time taken (time_s) to the JSON output; off by default so that the "
@@ -310,11 +340,16 @@ void add_singularities(CLI::App& app, Registry& registry) {
       "rank_max-th singular value is at or below the tolerance. Lost directions are unit "
       "task-space\n"
       "vectors (rows as the task) the arm cannot move along; null motions are unit joint-rate\n"
-      "vectors that move nothing. The search is deterministic for a given --seed.\n\n"
+      "vectors that move nothing. The search is deterministic for a given --seed; its work is\n"
+      "bounded (about 1e7 / n Jacobian evaluations of an n-joint arm), so large arms make fewer\n"
+      "starts (JSON: started, budget_exhausted). Intersections are where families meet with a\n"
+      "lower rank, each with its own rank and the families it meets. Geometry lists the 3 most\n"
+      "characteristic facts per family (--verbose: all).\n\n"
       "Examples:\n"
       "  moro-cli singularities robots/puma560.yaml --q=0,0.5,-0.3,0,0,0\n"
       "  moro-cli singularities robots/planar_2r.yaml --task=vx,vy --search\n"
       "  moro-cli singularities robots/puma560.yaml --search --format=json --seed=7\n"
+      "  moro-cli singularities robots/ur5.yaml --search --verbose\n"
       "  moro-cli singularities robots/ur5.yaml --fail-if-singular < path.txt");
   registry.push_back({sub, [o]() { o->search ? run_search(*o) : run_check(*o); }});
 }
