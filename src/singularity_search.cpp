@@ -39,14 +39,16 @@ double joint_scale(const Evaluator& ev, int j) {
 // a few seconds.
 struct Budget {
   double used = 0;
-  double limit = 1e7;
+  double limit = 3e7;
   int n = 1;
   void spend(double jacobians) { used += jacobians * n; }
   bool exhausted() const { return used >= limit; }
 };
 
-// Gauss-Newton on the entries of U2^T Jt V2, as Evaluator::project, with the trust region of
-// about a radian measured in scaled joint units (joint_scale). Returns the iterations taken.
+// Gauss-Newton on the entries of U2^T Jt S V2, as Evaluator::project, in scaled joint units
+// (S = diag(joint_scale)): the rank of Jt S is that of Jt, but the singular vectors and the
+// trust region of about a radian no longer depend on the unit of the prismatic lengths.
+// Returns the iterations taken.
 int project_scaled(Evaluator& ev, Eigen::VectorXd& q, int k, const std::vector<bool>& free,
                    Budget& budget, int max_iter = 60) {
   const int mm = ev.m(), nn = ev.n();
@@ -58,35 +60,41 @@ int project_scaled(Evaluator& ev, Eigen::VectorXd& q, int k, const std::vector<b
   for (int j = 1; j <= nn; ++j) scale(j - 1) = joint_scale(ev, j);
   Eigen::MatrixXd C((mm - k) * (nn - k), nn);
   Eigen::VectorXd c((mm - k) * (nn - k)), qt(nn);
+  Eigen::JacobiSVD<Eigen::MatrixXd> values, svd;
+  auto scaled_J = [&](const Eigen::VectorXd& x) -> Eigen::MatrixXd {
+    return ev.task_J(x) * scale.asDiagonal();
+  };
   auto relative = [&](const Eigen::VectorXd& x) {
-    const Eigen::VectorXd& sv = ev.sigmas(x);
+    values.compute(scaled_J(x), 0);
+    const Eigen::VectorXd& sv = values.singularValues();
     return sv(0) > 0 ? sv(k) / sv(0) : 0.0;
   };
   double best = relative(q);
   int it = 0;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
   for (; it < max_iter && best > 1e-15; ++it) {
     budget.spend(2.0 * nfree + 10);
-    svd.compute(ev.task_J(q), Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::MatrixXd U2 = svd.matrixU().rightCols(mm - k);
+    const Eigen::MatrixXd Js = scaled_J(q);
+    svd.compute(Js, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::MatrixXd U2t = svd.matrixU().rightCols(mm - k).transpose();
     const Eigen::MatrixXd V2 = svd.matrixV().rightCols(nn - k);
-    const Eigen::MatrixXd block = U2.transpose() * ev.task_J(q) * V2;
+    const Eigen::MatrixXd block = U2t * Js * V2;
     c = Eigen::Map<const Eigen::VectorXd>(block.data(), block.size());
     C.setZero();
-    const Eigen::MatrixXd U2t = U2.transpose();
     for (int j = 0; j < nn; ++j) {
       if (!free[static_cast<size_t>(j)]) continue;
+      // d/d(q_j / scale_j), by central differences of step h in scaled units.
+      const double hj = h * scale(j);
       qt = q;
-      qt(j) += h;
-      const Eigen::MatrixXd Jp = U2t * ev.task_J(qt);
-      qt(j) -= 2 * h;
-      const Eigen::MatrixXd dblock = (Jp - U2t * ev.task_J(qt)) * V2 / (2 * h);
-      // In scaled units: d/d(q_j / scale_j).
-      C.col(j) = Eigen::Map<const Eigen::VectorXd>(dblock.data(), dblock.size()) * scale(j);
+      qt(j) += hj;
+      const Eigen::MatrixXd Jp = U2t * scaled_J(qt);
+      qt(j) -= 2 * hj;
+      const Eigen::MatrixXd dblock = (Jp - U2t * scaled_J(qt)) * V2 / (2 * h);
+      C.col(j) = Eigen::Map<const Eigen::VectorXd>(dblock.data(), dblock.size());
     }
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(C);
     cod.setThreshold(1e-10);
     Eigen::VectorXd step = -cod.solve(c);
+    // A Gauss-Newton step is only trusted within about a radian (the model is trigonometric).
     const double len = step.norm();
     if (!(len > 0) || !std::isfinite(len)) break;
     if (len > 0.5) step *= 0.5 / len;
