@@ -2,8 +2,10 @@
 // --fail-if-singular, and usage errors.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "run_cli.hpp"
 
@@ -106,4 +108,84 @@ TEST(SingularitiesCli, UsageErrors) {
   EXPECT_EQ(samples.exit_code, 2);
   const auto wrong = run_cli({"singularities", robot, "--q=0,0,0"});
   EXPECT_EQ(wrong.exit_code, 4);
+}
+
+TEST(SingularitiesCli, HundredJointSearchIsBoundedAndValidJson) {
+  // A seeded random 100-joint arm (revolute and prismatic, right angles and zeros among the
+  // twists and lengths): the search must answer, bounded by its work budget, well within the
+  // timeout, with valid JSON.
+  std::mt19937_64 rng(100);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::string yaml = "name: random100\njoints:\n";
+  for (int i = 0; i < 100; ++i) {
+    const bool prismatic = rng() % 5 == 0;
+    const double alpha = rng() % 2 ? (static_cast<int>(rng() % 3) - 1) * M_PI / 2 : u(rng) * M_PI;
+    yaml += "  - {type: " + std::string(prismatic ? "prismatic" : "revolute") +
+            ", a: " + std::to_string(rng() % 3 ? u(rng) : 0.0) +
+            ", alpha: " + std::to_string(alpha) +
+            ", d: " + std::to_string(rng() % 3 ? u(rng) : 0.0) +
+            (prismatic ? ", limits: [-0.5, 0.5]}\n" : "}\n");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r =
+      run_cli({"singularities", moro::test::temp_file(yaml), "--search", "--format=json"}, "", 120);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("dof"), 100);
+  EXPECT_LE(j.at("started").get<int>(), 200);
+  EXPECT_GE(j.at("started").get<int>(), 1);
+  EXPECT_TRUE(j.at("families").is_array());
+  EXPECT_TRUE(j.at("intersections").is_array());
+  EXPECT_LT(seconds, 60.0);
+}
+
+TEST(SingularitiesCli, IntersectionsMeetValidFamiliesAndGeometryIsShort) {
+  const std::string robot = moro::test::robot("kuka_iiwa.yaml");
+  const auto r = run_cli({"singularities", robot, "--search", "--format=json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  const size_t families = j.at("families").size();
+  ASSERT_GT(j.at("intersections").size(), 0u);
+  for (const json& f : j["intersections"]) {
+    EXPECT_LT(f.at("rank").get<int>(), j.at("rank_max").get<int>() - 1);
+    ASSERT_FALSE(f.at("meets").empty());
+    for (const json& m : f["meets"]) {
+      EXPECT_GE(m.get<int>(), 1);  // 1-based family numbers
+      EXPECT_LE(m.get<size_t>(), families);
+    }
+  }
+  for (const auto* list : {&j.at("families"), &j.at("intersections")})
+    for (const json& f : *list) {
+      EXPECT_LE(f.at("geometry").size(), 3u);
+      EXPECT_FALSE(f.contains("geometry_all"));
+    }
+  // --verbose: every fact, the shown ones first.
+  const auto v = run_cli({"singularities", robot, "--search", "--format=json", "--verbose"});
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const json jv = json::parse(v.out);
+  bool more = false;
+  for (const json& f : jv.at("families")) {
+    const json& all = f.at("geometry_all");
+    ASSERT_GE(all.size(), f.at("geometry").size());
+    for (size_t i = 0; i < f["geometry"].size(); ++i) EXPECT_EQ(all[i], f["geometry"][i]);
+    more = more || all.size() > 3;
+  }
+  EXPECT_TRUE(more);  // the iiwa's families have more than three facts each
+}
+
+TEST(SingularitiesCli, TableWordingSingularAndPlural) {
+  const auto r = run_cli({"singularities",
+                          moro::test::temp_file("name: p1\njoints:\n  - {type: revolute, a: 1}\n"),
+                          "--search", "--task=vx,vy", "--samples=1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(1 joint)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("searched 1 seeded start "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("1 joints"), std::string::npos) << r.out;
+  const auto p = run_cli({"singularities", moro::test::robot("planar_3r.yaml"), "--search",
+                          "--task=vx,vy", "--format=table"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(p.out.find(" 1 points"), std::string::npos) << p.out;
+  EXPECT_EQ(p.out.find(" 1 starts"), std::string::npos) << p.out;
 }
