@@ -60,6 +60,24 @@ std::vector<GeometricFact> facts(const Robot& robot, const Frames& F, const Targ
     x = o(a) + t * z(a);
     return true;
   };
+  // Each distinct crossing point once (a spherical wrist's three axes give one), and none that is
+  // the target point (its facts are said of the target).
+  std::vector<bool> distinct(static_cast<size_t>(std::max(n, 1)), false);
+  {
+    std::vector<Eigen::Vector3d> seen{p};
+    for (int a = 1; a < n; ++a) {
+      Eigen::Vector3d x;
+      if (!crossing(a, x)) continue;
+      bool dup = false;
+      for (const Eigen::Vector3d& y : seen) dup = dup || (x - y).norm() < 1e-9 * L;
+      if (dup) continue;
+      distinct[static_cast<size_t>(a - 1)] = true;
+      seen.push_back(x);
+    }
+  }
+  auto point = [&](int a, Eigen::Vector3d& x) {
+    return distinct[static_cast<size_t>(a - 1)] && crossing(a, x);
+  };
   for (int i = 1; i <= n; ++i) {
     if (robot.is_revolute(i)) out.push_back(fact(Kind::TargetOnAxis, {i}, line_distance(i, p)));
     for (int j = i + 1; j <= n; ++j) {
@@ -86,7 +104,7 @@ std::vector<GeometricFact> facts(const Robot& robot, const Frames& F, const Targ
       // Where two consecutive axes further out intersect (a wrist point), in this plane.
       for (int a = j + 1; a < n; ++a) {
         Eigen::Vector3d x;
-        if (crossing(a, x))
+        if (point(a, x))
           out.push_back(
               fact(Kind::PointInPlane, {i, j, a, a + 1}, std::abs(nrm.dot(x - o(i))) / L));
       }
@@ -95,8 +113,7 @@ std::vector<GeometricFact> facts(const Robot& robot, const Frames& F, const Targ
     if (robot.is_revolute(i) && n <= 24)
       for (int a = i + 1; a < n; ++a) {
         Eigen::Vector3d x;
-        if (crossing(a, x))
-          out.push_back(fact(Kind::PointOnAxis, {i, a, a + 1}, line_distance(i, x)));
+        if (point(a, x)) out.push_back(fact(Kind::PointOnAxis, {i, a, a + 1}, line_distance(i, x)));
       }
   }
   return out;
