@@ -35,7 +35,7 @@ double joint_scale(const Evaluator& ev, int j) {
 
 // The work the search may do, in Jacobian evaluations weighted by the joint count (the cost of
 // one is about proportional to n): deterministic, unlike a time limit. Generous for arms of up
-// to ~20 joints (where no default search comes near it); for 100 joints it bounds the search to
+// to ~20 joints (where no search comes near it); for 100 joints it bounds the default search to
 // a few seconds.
 struct Budget {
   double used = 0;
@@ -425,6 +425,9 @@ SearchResult search_singularities(const Robot& robot, const SearchOptions& opts)
   const std::vector<bool> all(static_cast<size_t>(robot.dof()), true);
   Budget budget;
   budget.n = std::max(1, robot.dof());
+  // 3e7 for the default 200 starts, in proportion to more: the budget bounds the cost of a start
+  // (which grows with n), not the number of starts asked for.
+  budget.limit = 3e7 * std::max(1.0, opts.samples / 200.0);
 
   Groups groups(&key_order);
   Groups lower(&key_order);

@@ -106,11 +106,12 @@ struct SearchOptions {
 
 struct SearchResult {
   int rank_max = 0;
-  std::vector<Limits> ranges;     // the range searched per joint (limits, or the assumed range)
-  std::vector<bool> assumed;      // range[i] not from the file's limits
-  int started = 0;                // starts made: samples, unless the work budget ran out first
-  bool budget_exhausted = false;  // the work budget (about n x 1e7 / n Jacobians) was spent
-  int converged = 0;              // starts that reached the singular set
+  std::vector<Limits> ranges;  // the range searched per joint (limits, or the assumed range)
+  std::vector<bool> assumed;   // range[i] not from the file's limits
+  int started = 0;             // starts made: samples, unless the work budget ran out first
+  // The work budget (about 3e7 / n Jacobian evaluations per 200 samples) ran out.
+  bool budget_exhausted = false;
+  int converged = 0;                     // starts that reached the singular set
   std::vector<SingularFamily> families;  // stable order: rank desc, then depends_on
   // Where families meet and the rank drops further (each with its own rank), and lower-rank
   // strata found from those; stable order: rank desc, then depends_on.
