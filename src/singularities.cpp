@@ -1,8 +1,7 @@
-// The singularity check and the building blocks of the search: evaluator, Gauss-Newton
-// projection onto the singular set, lost directions, 1-joint root finding.
+// The singularity check and the building blocks of the search: the evaluator (decisions of the
+// task analysis), lost directions, 1-joint root finding.
 #include "moro/singularities.hpp"
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,7 +19,8 @@ Evaluator::Evaluator(const Robot& robot, const SingularityOptions& opts, int ran
     ranges_.push_back(sampling_range(robot, j));
     wraps_.push_back(robot.is_revolute(j) && !robot.joint(j).limits);
     const Limits& r = ranges_.back();
-    units_.push_back(robot.is_revolute(j) || !(r.hi > r.lo) ? 1.0 : (r.hi - r.lo) / (2 * M_PI));
+    const double w = (r.hi - r.lo) / (2 * M_PI);
+    units_.push_back(robot.is_revolute(j) || !(w > 0) || !std::isfinite(w) ? 1.0 : w);
   }
 }
 
@@ -67,59 +67,6 @@ double Evaluator::normalise(int j, double x) const {
     return x <= -M_PI ? M_PI : x;
   }
   return std::clamp(x, r.lo, r.hi);
-}
-
-double Evaluator::project(Eigen::VectorXd& q, int k, const std::vector<bool>& free, int max_iter) {
-  const int mm = m(), nn = n();
-  if (k >= std::min(mm, nn)) return 0;
-  // Central differences of the Jacobian: h^2 truncation and eps/h round-off both ~1e-11 (h in
-  // each joint's unit: radians, or range / 2pi for a prismatic joint).
-  const double h = 1e-6;
-  Eigen::MatrixXd C((mm - k) * (nn - k), nn);
-  Eigen::VectorXd c((mm - k) * (nn - k)), qt(nn);
-  auto relative = [&](const Eigen::VectorXd& x) { return relative_sigma(x, k); };
-  double best = relative(q);
-  for (int it = 0; it < max_iter && best > 1e-15; ++it) {
-    svd_vectors_.compute(task_J(q), Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::MatrixXd U2 = svd_vectors_.matrixU().rightCols(mm - k);
-    const Eigen::MatrixXd V2 = svd_vectors_.matrixV().rightCols(nn - k);
-    const Eigen::MatrixXd block = U2.transpose() * Jd_ * V2;
-    c = Eigen::Map<const Eigen::VectorXd>(block.data(), block.size());
-    C.setZero();
-    for (int j = 0; j < nn; ++j) {
-      if (!free[static_cast<size_t>(j)]) continue;
-      const double hj = h * units_[static_cast<size_t>(j)];
-      qt = q;
-      qt(j) += hj;
-      Jp_ = task_J(qt);
-      qt(j) -= 2 * hj;
-      Jm_ = task_J(qt);
-      // Derivative per joint unit, so that the step below is measured in joint units too.
-      const Eigen::MatrixXd dblock = U2.transpose() * (Jp_ - Jm_) * V2 / (2 * h);
-      C.col(j) = Eigen::Map<const Eigen::VectorXd>(dblock.data(), dblock.size());
-    }
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(C);
-    cod.setThreshold(1e-10);
-    Eigen::VectorXd step = -cod.solve(c);
-    // A Gauss-Newton step is only trusted within about a radian (the model is trigonometric),
-    // or the prismatic equivalent; the step is in joint units until here.
-    const double len = step.norm();
-    if (!(len > 0) || !std::isfinite(len)) break;
-    if (len > 0.5) step *= 0.5 / len;
-    for (int j = 0; j < nn; ++j) step(j) *= units_[static_cast<size_t>(j)];
-    bool accepted = false;
-    for (int ls = 0; ls < 8 && !accepted; ++ls, step *= 0.5) {
-      for (int j = 0; j < nn; ++j) qt(j) = normalise(j + 1, q(j) + step(j));
-      const double v = relative(qt);
-      if (v < best) {
-        best = v;
-        q = qt;
-        accepted = true;
-      }
-    }
-    if (!accepted) break;
-  }
-  return best;
 }
 
 double snap_value(const Evaluator& ev, int j, double x) {

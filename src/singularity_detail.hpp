@@ -1,5 +1,5 @@
-// Internals shared by the singularity check and search: the singular-value evaluator, the
-// Gauss-Newton projection onto the singular set, lost directions and geometric facts.
+// Internals shared by the singularity check and search: the singular-value evaluator, lost
+// directions and geometric facts.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,19 +52,13 @@ class Evaluator {
   // Wraps or clamps q_j into its range.
   double normalise(int j, double x) const;
 
-  // Gauss-Newton on the entries of U2^T Jd V2 (U2, V2: singular vectors beyond index k), which
-  // vanish exactly when rank <= k, moving only the joints with free[j-1]. Returns the final
-  // sigma_{k+1} / S (q is updated to the best point reached).
-  double project(Eigen::VectorXd& q, int k, const std::vector<bool>& free, int max_iter = 60);
-
  private:
   SingularityOptions opts_;
   TaskAnalysis analysis_;
   std::vector<Limits> ranges_;
   std::vector<bool> wraps_;
   std::vector<double> units_;
-  Eigen::MatrixXd Jd_, Jp_, Jm_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_vectors_;
+  Eigen::MatrixXd Jd_;
 };
 
 // Uniform double in [0, 1) from the generator, identical across standard libraries.

@@ -25,12 +25,10 @@ struct Landing {
 };
 
 // Radians are the unit of every step below; a prismatic joint's steps are scaled by its range
-// (range width / 2 pi), so that a step means the same fraction of the range for both types.
+// (range width / 2 pi, Evaluator::unit), so that a step means the same fraction of the range for
+// both types.
 double joint_scale(const Evaluator& ev, int j) {
-  if (ev.robot().is_revolute(j)) return 1.0;
-  const Limits r = ev.range(j);
-  const double w = (r.hi - r.lo) / (2 * M_PI);
-  return w > 0 && std::isfinite(w) ? w : 1.0;
+  return ev.unit(j);
 }
 
 // The work the search may do, in Jacobian evaluations weighted by the joint count (the cost of
@@ -60,15 +58,13 @@ int project_scaled(Evaluator& ev, Eigen::VectorXd& q, int k, const std::vector<b
   for (int j = 1; j <= nn; ++j) scale(j - 1) = joint_scale(ev, j);
   Eigen::MatrixXd C((mm - k) * (nn - k), nn);
   Eigen::VectorXd c((mm - k) * (nn - k)), qt(nn);
-  Eigen::JacobiSVD<Eigen::MatrixXd> values, svd;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
   auto scaled_J = [&](const Eigen::VectorXd& x) -> Eigen::MatrixXd {
     return ev.task_J(x) * scale.asDiagonal();
   };
-  auto relative = [&](const Eigen::VectorXd& x) {
-    values.compute(scaled_J(x), 0);
-    const Eigen::VectorXd& sv = values.singularValues();
-    return sv(0) > 0 ? sv(k) / sv(0) : 0.0;
-  };
+  // sigma_{k+1} / S, S the task's scale: unit-free, and unlike sigma_{k+1} / sigma_max it does not
+  // stay 1 where k = 0 (a one-row task: sigma_max is the value that must vanish).
+  auto relative = [&](const Eigen::VectorXd& x) { return ev.relative_sigma(x, k); };
   double best = relative(q);
   int it = 0;
   for (; it < max_iter && best > 1e-15; ++it) {
