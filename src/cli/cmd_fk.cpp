@@ -16,11 +16,24 @@ struct FkOptions {
   bool all_frames = false;
 };
 
-void write_json(JsonWriter& w, const Configuration& c, const Frames& f, bool all) {
-  const Pose& T = f.T_tool();
-  w.begin_object().key("q").vector(c.given);
-  w.key("T").matrix(T.matrix()).key("position").vector(T.p).key("rotation").matrix(T.R);
-  if (all) {
+struct Fk : StreamHooks {
+  struct Record {
+    Frames f;
+  };
+  explicit Fk(Robot r) : robot(std::move(r)) {}
+  Robot robot;
+  bool all;
+  int p;
+
+  Record make_record() const { return {Frames(robot.dof())}; }
+
+  void compute(const Input& in, Record& r) const { forward(robot, in.q, r.f); }
+
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    const Frames& f = r.f;
+    const Pose& T = f.T_tool();
+    w.key("T").matrix(T.matrix()).key("position").vector(T.p).key("rotation").matrix(T.R);
+    if (!all) return;
     w.key("frames").begin_array();
     for (int i = 0; i <= f.dof(); ++i)
       w.begin_object()
@@ -35,29 +48,26 @@ void write_json(JsonWriter& w, const Configuration& c, const Frames& f, bool all
           .end_object();
     w.end_array();
   }
-  w.end_object().end_line();
-}
 
-void write_table(std::string& out, const Robot& robot, const FkOptions& o, const Configuration& c,
-                 const Frames& f) {
-  const int p = o.common.precision;
-  out += table_header(robot, o.common, c);
-  if (o.all_frames) {
-    // One row per frame: what the Jacobian is built from (origin r_o(i), joint axis z(i)).
-    const int n = f.dof();
-    Eigen::MatrixXd rows(n + 1, 6);
-    std::vector<std::string> labels;
-    for (int i = 0; i <= n; ++i) {
-      rows.row(i) << f.r_o(i).transpose(), f.z(i).transpose();
-      labels.push_back("{" + std::to_string(i) + "}");
+  void write_table(const Input&, const Record& r, std::string& out) const {
+    const Frames& f = r.f;
+    if (all) {
+      // One row per frame: what the Jacobian is built from (origin r_o(i), joint axis z(i)).
+      const int n = f.dof();
+      Eigen::MatrixXd rows(n + 1, 6);
+      std::vector<std::string> labels;
+      for (int i = 0; i <= n; ++i) {
+        rows.row(i) << f.r_o(i).transpose(), f.z(i).transpose();
+        labels.push_back("{" + std::to_string(i) + "}");
+      }
+      out += "frames {0}.." + std::string("{") + std::to_string(n) +
+             "} in the world: origin o and axis z (full poses: --format=json)\n";
+      out += format_matrix(rows, labels, {"o_x", "o_y", "o_z", "z_x", "z_y", "z_z"}, p);
     }
-    out += "frames {0}.." + std::string("{") + std::to_string(n) +
-           "} in the world: origin o and axis z (full poses: --format=json)\n";
-    out += format_matrix(rows, labels, {"o_x", "o_y", "o_z", "z_x", "z_y", "z_z"}, p);
+    out += "T (tool in the world):\n" + format_matrix(f.T_tool().matrix(), {}, {}, p);
+    out += "position: " + format_vector(f.T_tool().p, p) + "\n\n";
   }
-  out += "T (tool in the world):\n" + format_matrix(f.T_tool().matrix(), {}, {}, p);
-  out += "position: " + format_vector(f.T_tool().p, p) + "\n\n";
-}
+};
 }  // namespace
 
 void add_fk(CLI::App& app, Registry& registry) {
@@ -71,18 +81,10 @@ void add_fk(CLI::App& app, Registry& registry) {
       "  moro-cli fk robots/planar_2r.yaml --q=30,45 --deg --all-frames\n"
       "  printf '0 0\\n0.1 0.2\\n' | moro-cli fk robots/planar_2r.yaml --format=json");
   registry.push_back({sub, [o]() {
-                        const Robot robot = load(o->common);
-                        Output out;
-                        Frames f(robot.dof());
-                        JsonWriter w(out.buffer(), o->common.precision);
-                        const bool json = o->common.fmt() == Format::Json;
-                        for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
-                          forward(robot, c.q, f);
-                          if (json)
-                            write_json(w, c, f, o->all_frames);
-                          else
-                            write_table(out.buffer(), robot, *o, c, f);
-                        });
+                        Fk cmd(load(o->common));
+                        cmd.all = o->all_frames;
+                        cmd.p = o->common.precision;
+                        run_stream(o->common, cmd.robot, cmd);
                       }});
 }
 

@@ -3,11 +3,37 @@
 
 #include "commands.hpp"
 #include "json_writer.hpp"
-#include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
+#include "moro/kinematics.hpp"
 #include "table.hpp"
 
 namespace moro::cli {
+
+namespace {
+struct JacobianCmd : StreamHooks {
+  struct Record {
+    Frames f;
+    Jacobian J;
+  };
+  explicit JacobianCmd(Robot r) : robot(std::move(r)) {}
+  Robot robot;
+  int p = 0;
+
+  Record make_record() const { return {Frames(robot.dof()), Jacobian(6, robot.dof())}; }
+
+  void compute(const Input& in, Record& r) const {
+    forward(robot, in.q, r.f);
+    jacobian(robot, r.f, r.J);
+  }
+
+  void write_json(const Input&, const Record& r, JsonWriter& w) const { w.key("J").matrix(r.J); }
+
+  void write_table(const Input&, const Record& r, std::string& s) const {
+    s += "J (tool origin, world axes):\n" +
+         format_matrix(r.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
+  }
+};
+}  // namespace
 
 void add_jacobian(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<CommonOptions>();
@@ -22,26 +48,9 @@ void add_jacobian(CLI::App& app, Registry& registry) {
       "  moro-cli jacobian robots/planar_2r.yaml --q=0,90 --deg\n"
       "  moro-cli jacobian robots/ur5.yaml --format=json < configurations.txt");
   registry.push_back({sub, [o]() {
-                        const Robot robot = load(*o);
-                        Output out;
-                        Frames f(robot.dof());
-                        Jacobian J(6, robot.dof());
-                        JsonWriter w(out.buffer(), o->precision);
-                        const bool json = o->fmt() == Format::Json;
-                        for_each_configuration(*o, robot, out, [&](const Configuration& c) {
-                          forward(robot, c.q, f);
-                          jacobian(robot, f, J);
-                          if (json) {
-                            w.begin_object().key("q").vector(c.given).key("J").matrix(J);
-                            w.end_object().end_line();
-                          } else {
-                            out.buffer() += table_header(robot, *o, c) +
-                                            "J (tool origin, world axes):\n" +
-                                            format_matrix(J, row_labels(), joint_labels(robot.dof()),
-                                                          o->precision) +
-                                            "\n";
-                          }
-                        });
+                        JacobianCmd cmd(load(*o));
+                        cmd.p = o->precision;
+                        run_stream(*o, cmd.robot, cmd);
                       }});
 }
 

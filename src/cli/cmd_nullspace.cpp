@@ -16,6 +16,95 @@ namespace {
 struct NullOptions : AnalysisOptions {
   std::string project;
 };
+
+// Everything per run: robot, task, target, tolerance, rank_max (estimated once), --project.
+struct NullSetup {
+  Robot robot;
+  Target t;
+  Task task;
+  std::optional<double> tol;
+  RankMax rm;
+  std::optional<Eigen::VectorXd> qd;  // --project, as given
+  // With --deg, QD and its projection are in deg/s for revolute joints; the projector works in
+  // rad/s, so that mixed revolute/prismatic arms keep the metric of J.
+  Eigen::VectorXd rate_unit;
+  std::vector<std::string> names;
+  int p = 0;
+};
+
+NullSetup setup_nullspace(const NullOptions& o) {
+  Robot robot = load(o.common);
+  const Target t = resolve_target(robot, o.target, false);
+  const Task task = resolve_task(o.task);
+  const std::optional<double> tol = resolve_tolerance(o.task.tol, "--tol");
+  std::optional<Eigen::VectorXd> qd;
+  if (!o.project.empty())
+    qd = parse_vector_option(o.project, "--project", robot.dof(), "joint rates");
+  const RankMax rm = estimate_rank_max(robot, task, t);
+  Eigen::VectorXd unit = joint_unit(robot, o.common.deg);
+  return {std::move(robot), t, task, tol, rm, qd, unit, task.names(), o.common.precision};
+}
+
+struct Nullspace : StreamHooks {
+  struct Record {
+    TaskJacobian tj;
+    RankAnalyser analyser;
+    const RankInfo* info = nullptr;
+    NullSpace ns;
+    Eigen::VectorXd projection;
+  };
+  NullSetup s;
+
+  std::string table_preamble() const { return rank_max_preamble(s.rm); }
+
+  Record make_record() const {
+    return {TaskJacobian(s.robot, s.task), RankAnalyser(s.task.size(), s.robot.dof()), nullptr,
+            NullSpace(), Eigen::VectorXd()};
+  }
+
+  // The analysis of one configuration: rank, null-space basis, and the projection of --project.
+  void compute(const Input& in, Record& r) const {
+    r.tj.compute(s.robot, s.t, s.task, in.q);
+    r.info = &r.analyser.analyse(r.tj.Jt, s.tol, s.rm.rank_max);
+    r.ns = null_space(r.tj.Jt, r.info->rank);
+    if (s.qd)
+      r.projection =
+          project_onto_null_space(r.ns, s.qd->cwiseProduct(s.rate_unit)).cwiseQuotient(s.rate_unit);
+  }
+
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    const RankInfo& info = *r.info;
+    w.key("task").strings(s.names);
+    if (!s.t.is_tool) write_target(w, s.t);
+    w.key("rank").value(info.rank).key("rank_max").value(info.rank_max);
+    w.key("dimension").value(static_cast<int>(r.ns.basis.cols())).key("basis").columns(r.ns.basis);
+    w.key("residual").value(r.ns.residual);
+    w.key("tolerance").value(info.tolerance).key("tolerance_source");
+    w.value(tolerance_source(s.tol.has_value()));
+    w.key("rank_max_method").value(kRankMaxMethod);
+    if (s.qd) w.key("qd").vector(*s.qd).key("projection").vector(r.projection);
+  }
+
+  void write_table(const Input&, const Record& r, std::string& out) const {
+    const int n = s.robot.dof(), p = s.p, dim = static_cast<int>(r.ns.basis.cols());
+    out += rank_table(s.task, s.t, *r.info, p);
+    out += "null space: dimension " + std::to_string(dim) +
+           " = n - rank, residual ||J N|| = " + small_number(r.ns.residual, p) + "\n";
+    if (dim > 0) {
+      std::vector<std::string> cols;
+      for (int i = 1; i <= dim; ++i) cols.push_back("N" + std::to_string(i));
+      out += format_matrix(r.ns.basis, joint_labels(n), cols, p);
+    }
+    if (s.qd) {
+      Eigen::MatrixXd both(n, 2);
+      both.col(0) = *s.qd;
+      both.col(1) = r.projection;
+      out += "projection (I - J^+ J) qd:\n" +
+             format_matrix(both, joint_labels(n), {"qd", "projection"}, p);
+    }
+    out += "\n";
+  }
+};
 }  // namespace
 
 void add_nullspace(CLI::App& app, Registry& registry) {
@@ -30,78 +119,16 @@ void add_nullspace(CLI::App& app, Registry& registry) {
   sub->footer(
       "The basis spans the joint velocities qd with J qd = 0 for the --task rows (rank as in\n"
       "`moro-cli rank`, same --tol). Each vector is unit length, mutually orthogonal, with its\n"
-      "largest-magnitude entry positive; residual = ||J N||_2.\n\n"
+      "largest-magnitude entry positive; residual = ||J N||_2. Tables state once, at the top,\n"
+      "how rank_max was estimated (JSON: rank_max_method \"sampled\").\n\n"
       "Examples:\n"
       "  moro-cli nullspace robots/planar_3r.yaml --q=0.2,0.8,-0.4 --task=vx,vy\n"
       "  moro-cli nullspace robots/kuka_lwr4.yaml --q=0.1,0.2,0.3,0.4,0.5,0.6,0.7 --format=json\n"
       "  moro-cli nullspace robots/kuka_lwr4.yaml --q=0,1,0,1,0,1,0 --project=1,0,0,0,0,0,0");
-  registry.push_back(
-      {sub, [o]() {
-         const Robot robot = load(o->common);
-         const Target t = resolve_target(robot, o->target, false);
-         const Task task = resolve_task(o->task);
-         const std::optional<double> tol = resolve_tolerance(o->task.tol, "--tol");
-         const int n = robot.dof(), p = o->common.precision;
-         std::optional<Eigen::VectorXd> qd;
-         if (!o->project.empty())
-           qd = parse_vector_option(o->project, "--project", n, "joint rates");
-         // With --deg, QD and its projection are in deg/s for revolute joints; the projector
-         // works in rad/s, so that mixed revolute/prismatic arms keep the metric of J.
-         const Eigen::VectorXd rate_unit = joint_unit(robot, o->common.deg);
-         auto projection = [&](const NullSpace& ns) -> Eigen::VectorXd {
-           return project_onto_null_space(ns, qd->cwiseProduct(rate_unit)).cwiseQuotient(rate_unit);
-         };
-         const RankMax rm = estimate_rank_max(robot, task, t);
-         const std::string method = rm.method();
-         const std::vector<std::string> names = task.names();
-         Output out;
-         Frames f(n);
-         Jacobian J(6, n);
-         Eigen::MatrixXd Jt(task.size(), n);
-         RankAnalyser analyser(task.size(), n);
-         JsonWriter w(out.buffer(), p);
-         const bool json = o->common.fmt() == Format::Json;
-         for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
-           forward(robot, c.q, f);
-           jacobian(robot, f, t, J);
-           task_jacobian(J, task, Jt);
-           const RankInfo& info = analyser.analyse(Jt, tol, rm.rank_max);
-           const NullSpace ns = null_space(Jt, info.rank);
-           const int dim = static_cast<int>(ns.basis.cols());
-           if (json) {
-             w.begin_object().key("q").vector(c.given).key("task").strings(names);
-             if (!t.is_tool) write_target(w, t);
-             w.key("rank").value(info.rank).key("rank_max").value(info.rank_max);
-             w.key("dimension").value(dim).key("basis").columns(ns.basis);
-             w.key("residual").value(ns.residual);
-             w.key("tolerance")
-                 .value(info.tolerance)
-                 .key("tolerance_source")
-                 .value(tolerance_source(info));
-             w.key("rank_max_method").value(method);
-             if (qd) w.key("qd").vector(*qd).key("projection").vector(projection(ns));
-             w.end_object().end_line();
-             return;
-           }
-           std::string& s = out.buffer();
-           s += table_header(robot, o->common, c) + rank_table(task, t, info, method, p);
-           s += "null space: dimension " + std::to_string(dim) +
-                " = n - rank, residual ||J N|| = " + small_number(ns.residual, p) + "\n";
-           if (dim > 0) {
-             std::vector<std::string> cols;
-             for (int i = 1; i <= dim; ++i) cols.push_back("N" + std::to_string(i));
-             s += format_matrix(ns.basis, joint_labels(n), cols, p);
-           }
-           if (qd) {
-             Eigen::MatrixXd both(n, 2);
-             both.col(0) = *qd;
-             both.col(1) = projection(ns);
-             s += "projection (I - J^+ J) qd:\n" +
-                  format_matrix(both, joint_labels(n), {"qd", "projection"}, p);
-           }
-           s += "\n";
-         });
-       }});
+  registry.push_back({sub, [o]() {
+                        Nullspace cmd{{}, setup_nullspace(*o)};
+                        run_stream(o->common, cmd.s.robot, cmd);
+                      }});
 }
 
 }  // namespace moro::cli

@@ -5,6 +5,7 @@
 #include "errors.hpp"
 #include "json_writer.hpp"
 #include "moro/jacobian.hpp"
+#include "moro/kinematics.hpp"
 #include "table.hpp"
 
 namespace moro::cli {
@@ -13,6 +14,42 @@ namespace {
 struct PointOptions {
   CommonOptions common;
   TargetOptions target;
+};
+
+struct PointJacobian : StreamHooks {
+  struct Record {
+    Frames f;
+    Jacobian J;
+    Eigen::Vector3d position;
+  };
+  explicit PointJacobian(Robot r) : robot(std::move(r)) {}
+  Robot robot;
+  Target t;
+  bool com = false;
+  int p = 0;
+
+  Record make_record() const {
+    return {Frames(robot.dof()), Jacobian(6, robot.dof()), Eigen::Vector3d::Zero()};
+  }
+
+  void compute(const Input& in, Record& r) const {
+    forward(robot, in.q, r.f);
+    jacobian(robot, r.f, t, r.J);
+    r.position = target_position(r.f, t);
+  }
+
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    w.key("link").value(t.link).key("point").vector(t.point).key("position").vector(r.position);
+    w.key("J").matrix(r.J);
+  }
+
+  void write_table(const Input&, const Record& r, std::string& s) const {
+    const std::string k = std::to_string(t.link);
+    s += "link " + k + (com ? ", centre of mass " : ", point ") + format_vector(t.point, p) +
+         " (in frame {" + k + "}), world position " + format_vector(r.position, p) + "\n" +
+         "J (v of the point, w of link " + k + ", world axes):\n" +
+         format_matrix(r.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
+  }
 };
 }  // namespace
 
@@ -30,33 +67,11 @@ void add_point_jacobian(CLI::App& app, Registry& registry) {
       "  moro-cli point-jacobian robots/planar_2r.yaml --q=0.3,0.4 --link=1 --point=0.5,0,0\n"
       "  moro-cli point-jacobian robots/puma560.yaml --q=0,0,0,0,0,0 --com=2 --format=json");
   registry.push_back({sub, [o]() {
-                        const Robot robot = load(o->common);
-                        const Target t = resolve_target(robot, o->target, true);
-                        Output out;
-                        Frames f(robot.dof());
-                        Jacobian J(6, robot.dof());
-                        JsonWriter w(out.buffer(), o->common.precision);
-                        const bool json = o->common.fmt() == Format::Json;
-                        const int p = o->common.precision;
-                        for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
-                          forward(robot, c.q, f);
-                          jacobian(robot, f, t, J);
-                          const Eigen::Vector3d pos = target_position(f, t);
-                          if (json) {
-                            w.begin_object().key("q").vector(c.given).key("link").value(t.link);
-                            w.key("point").vector(t.point).key("position").vector(pos);
-                            w.key("J").matrix(J).end_object().end_line();
-                          } else {
-                            const std::string k = std::to_string(t.link);
-                            out.buffer() +=
-                                table_header(robot, o->common, c) + "link " + k +
-                                (o->target.is_com() ? ", centre of mass " : ", point ") +
-                                format_vector(t.point, p) + " (in frame {" + k +
-                                "}), world position " + format_vector(pos, p) + "\n" +
-                                "J (v of the point, w of link " + k + ", world axes):\n" +
-                                format_matrix(J, row_labels(), joint_labels(robot.dof()), p) + "\n";
-                          }
-                        });
+                        PointJacobian cmd(load(o->common));
+                        cmd.t = resolve_target(cmd.robot, o->target, true);
+                        cmd.com = o->target.is_com();
+                        cmd.p = o->common.precision;
+                        run_stream(o->common, cmd.robot, cmd);
                       }});
 }
 

@@ -28,9 +28,9 @@ std::string yes_no(bool b) {
 }
 }  // namespace
 
-// Table lines shared with nullspace: task, singular values, tolerance, rank and rank_max.
-std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
-                       const std::string& rank_max_method, int p) {
+// Table lines shared with nullspace: task, singular values, tolerance, rank and rank_max (how
+// rank_max was estimated is in the preamble, once per run).
+std::string rank_table(const Task& task, const Target& t, const RankInfo& info, int p) {
   std::string s = "task: ";
   const auto names = task.names();
   for (size_t i = 0; i < names.size(); ++i) s += (i ? "," : "") + names[i];
@@ -41,9 +41,98 @@ std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
   s += "tolerance: " + small_number(info.tolerance, p) + " (" +
        (info.tolerance_given ? "given by --tol" : "default max(m,n)*eps*sigma_max") + ")\n";
   s += "rank: " + std::to_string(info.rank) + "   rank_max: " + std::to_string(info.rank_max) +
-       " (" + rank_max_method + ")\n";
+       " (" + kRankMaxMethod + ", see the first line)\n";
   return s;
 }
+
+namespace {
+// Everything per run: the robot, task, target, tolerance and rank_max (estimated once).
+struct RankSetup {
+  Robot robot;
+  Target t;
+  Task task;
+  std::optional<double> tol;
+  RankMax rm;
+  std::vector<std::string> names;
+  int p = 0;
+  std::string task_fields;  // the JSON fields every record has in common, written once
+};
+
+RankSetup setup_rank(const RankOptions& o) {
+  Robot robot = load(o.common);
+  const Target t = resolve_target(robot, o.target, false);
+  const Task task = resolve_task(o.task);
+  const std::optional<double> tol = resolve_tolerance(o.task.tol, "--tol");
+  const RankMax rm = estimate_rank_max(robot, task, t);
+  RankSetup s{std::move(robot), t, task, tol, rm, task.names(), o.common.precision, ""};
+  s.task_fields = constant_fields([&](JsonWriter& c) {
+    c.key("task").strings(s.names);
+    if (!t.is_tool) write_target(c, t);
+    c.key("rank_max").value(rm.rank_max);
+  });
+  return s;
+}
+
+struct RankCmd : StreamHooks {
+  struct Record {
+    TaskJacobian tj;
+    RankAnalyser analyser;
+    const RankInfo* info = nullptr;
+    Eigen::MatrixXd lost;
+  };
+  RankSetup s;
+  bool directions_json = false;
+  bool json = false;
+
+  std::string table_preamble() const { return rank_max_preamble(s.rm); }
+
+  Record make_record() const {
+    return {TaskJacobian(s.robot, s.task), RankAnalyser(s.task.size(), s.robot.dof()), nullptr,
+            Eigen::MatrixXd()};
+  }
+
+  // The analysis of one configuration: the rank of its task Jacobian and the lost directions.
+  void compute(const Input& in, Record& r) const {
+    r.tj.compute(s.robot, s.t, s.task, in.q);
+    r.info = &r.analyser.analyse(r.tj.Jt, s.tol, s.rm.rank_max);
+    if (!json || directions_json) r.lost = lost_directions(r.tj.Jt, r.info->rank);
+  }
+
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    const RankInfo& info = *r.info;
+    append_fields(w, s.task_fields);
+    w.key("rank").value(info.rank);
+    w.key("singular").value(info.singular).key("full_rank").value(info.full_rank);
+    w.key("singular_values").vector(info.singular_values);
+    w.key("tolerance").value(info.tolerance);
+    w.key("condition");
+    if (info.condition)
+      w.value(*info.condition);
+    else
+      w.null();
+    w.key("manipulability").value(info.manipulability);
+    w.key("tolerance_source").value(tolerance_source(s.tol.has_value()));
+    w.key("rank_max_method").value(kRankMaxMethod);
+    if (directions_json) w.key("lost_directions").columns(r.lost);
+  }
+
+  void write_table(const Input&, const Record& r, std::string& out) const {
+    const RankInfo& info = *r.info;
+    const int p = s.p;
+    out += rank_table(s.task, s.t, info, p);
+    out += "singular: " + yes_no(info.singular) + " (rank " + (info.singular ? "<" : "=") +
+           " rank_max)   full rank: " + yes_no(info.full_rank) + " (rank " +
+           (info.full_rank ? "=" : "<") +
+           " min(m,n) = " + std::to_string(std::min(s.task.size(), s.robot.dof())) + ")\n";
+    out += "condition: " + (info.condition ? table_number(*info.condition, p) : "inf") +
+           "   manipulability: " + table_number(info.manipulability, p) + "\n";
+    if (r.lost.cols() > 0)
+      out += "lost directions (task-space unit vectors the arm cannot move in here):\n" +
+             format_matrix(r.lost, s.names, labels("u", r.lost.cols(), info.rank + 1), p);
+    out += "\n";
+  }
+};
+}  // namespace
 
 void add_rank(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<RankOptions>();
@@ -67,68 +156,8 @@ void add_rank(CLI::App& app, Registry& registry) {
       "  moro-cli rank robots/ur5.yaml --task=position --format=json < configurations.txt");
   registry.push_back(
       {sub, [o]() {
-         const Robot robot = load(o->common);
-         const Target t = resolve_target(robot, o->target, false);
-         const Task task = resolve_task(o->task);
-         const std::optional<double> tol = resolve_tolerance(o->task.tol, "--tol");
-         const RankMax rm = estimate_rank_max(robot, task, t);
-         const std::string method = rm.method();
-         const std::vector<std::string> names = task.names();
-         const int n = robot.dof(), p = o->common.precision;
-         Output out;
-         Frames f(n);
-         Jacobian J(6, n);
-         Eigen::MatrixXd Jt(task.size(), n);
-         RankAnalyser analyser(task.size(), n);
-         JsonWriter w(out.buffer(), p);
-         const bool json = o->common.fmt() == Format::Json;
-         // Same in every record (rank_max too: it belongs to the robot and task, not to q).
-         const std::string task_fields = constant_fields([&](JsonWriter& c) {
-           c.key("task").strings(names);
-           if (!t.is_tool) write_target(c, t);
-           c.key("rank_max").value(rm.rank_max);
-         });
-         const std::string method_fields = constant_fields([&](JsonWriter& c) {
-           c.key("tolerance_source").value(tol ? "given" : "default: max(m,n)*eps*sigma_max");
-           c.key("rank_max_method").value(method);
-         });
-         for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
-           forward(robot, c.q, f);
-           jacobian(robot, f, t, J);
-           task_jacobian(J, task, Jt);
-           const RankInfo& info = analyser.analyse(Jt, tol, rm.rank_max);
-           if (json) {
-             w.begin_object().key("q").vector(c.given);
-             append_fields(out.buffer(), task_fields);
-             w.key("rank").value(info.rank);
-             w.key("singular").value(info.singular).key("full_rank").value(info.full_rank);
-             w.key("singular_values").vector(info.singular_values);
-             w.key("tolerance").value(info.tolerance);
-             w.key("condition");
-             if (info.condition)
-               w.value(*info.condition);
-             else
-               w.null();
-             w.key("manipulability").value(info.manipulability);
-             append_fields(out.buffer(), method_fields);
-             if (o->directions) w.key("lost_directions").columns(lost_directions(Jt, info.rank));
-             w.end_object().end_line();
-             return;
-           }
-           std::string& s = out.buffer();
-           s += table_header(robot, o->common, c) + rank_table(task, t, info, method, p);
-           s += "singular: " + yes_no(info.singular) + " (rank " + (info.singular ? "<" : "=") +
-                " rank_max)   full rank: " + yes_no(info.full_rank) + " (rank " +
-                (info.full_rank ? "=" : "<") +
-                " min(m,n) = " + std::to_string(std::min(task.size(), n)) + ")\n";
-           s += "condition: " + (info.condition ? table_number(*info.condition, p) : "inf") +
-                "   manipulability: " + table_number(info.manipulability, p) + "\n";
-           const Eigen::MatrixXd lost = lost_directions(Jt, info.rank);
-           if (lost.cols() > 0)
-             s += "lost directions (task-space unit vectors the arm cannot move in here):\n" +
-                  format_matrix(lost, names, labels("u", lost.cols(), info.rank + 1), p);
-           s += "\n";
-         });
+         RankCmd cmd{{}, setup_rank(*o), o->directions, o->common.fmt() == Format::Json};
+         run_stream(o->common, cmd.s.robot, cmd);
        }});
 }
 

@@ -55,60 +55,92 @@ SingularityOptions singularity_options(const Robot& robot, const SingularityCliO
   return so;
 }
 
-void run_check(const SingularityCliOptions& o) {
-  const Robot robot = load(o.common);
+// Check mode, everything per run: the robot, the task and target, the tolerance, rank_max.
+struct CheckSetup {
+  Robot robot;
+  SingularityOptions so;
+  int rank_max = 0;
+  std::vector<std::string> rows;
+  std::string task_text;  // --task as given
+  int p = 0;
+};
+
+CheckSetup setup_check(const SingularityCliOptions& o) {
+  Robot robot = load(o.common);
   const SingularityOptions so = singularity_options(robot, o);
   const int rank_max = estimate_rank_max(robot, so.task, so.target).rank_max;
-  const bool json = o.common.fmt() == Format::Json;
-  const int p = o.common.precision;
-  const std::vector<std::string> rows = so.task.names();
-  Output out;
-  JsonWriter w(out.buffer(), p);
+  return {std::move(robot), so, rank_max, so.task.names(), o.task.task, o.common.precision};
+}
+
+struct Check : StreamHooks {
+  struct Record {
+    SingularityCheck r;
+  };
+  CheckSetup s;
+  bool fail_if_singular = false;
   long singular = 0, total = 0;
-  for_each_configuration(o.common, robot, out, [&](const Configuration& c) {
-    const SingularityCheck r = check_singularity(robot, c.q, so, rank_max);
-    ++total;
-    if (r.singular) ++singular;
-    if (json) {
-      w.begin_object().key("q").vector(c.given).key("task").strings(rows);
-      write_target(w, so.target);
-      w.key("singular").value(r.singular).key("rank").value(r.rank).key("rank_max").value(rank_max);
-      w.key("tolerance").value(r.tolerance).key("sigma_min");
-      r.sigma_min ? w.value(*r.sigma_min) : w.null();
-      w.key("singular_values").vector(r.singular_values);
-      w.key("lost_directions").columns(r.lost_directions);
-      w.key("null_motions").columns(r.null_motions);
-      w.end_object().end_line();
-      return;
-    }
-    std::string& s = out.buffer();
-    s += table_header(robot, o.common, c);
-    if (!so.target.is_tool) s += "target: " + describe_target(so.target, p) + "\n";
-    s += std::string(r.singular ? "singular" : "not singular") + ": rank " +
-         std::to_string(r.rank) + " of rank_max " + std::to_string(rank_max) + " (task " +
-         o.task.task + ")\n";
-    s += "sigma_min (sigma_" + std::to_string(rank_max) +
-         "): " + (r.sigma_min ? table_number(*r.sigma_min, p) : std::string("none")) +
-         "   tolerance: " + table_number(r.tolerance, p) + "\n";
+
+  Record make_record() const { return {}; }
+
+  // The check of one configuration.
+  void compute(const Input& in, Record& rec) const {
+    rec.r = check_singularity(s.robot, in.q, s.so, s.rank_max);
+  }
+
+  void write_json(const Input&, const Record& rec, JsonWriter& w) const {
+    const SingularityCheck& r = rec.r;
+    w.key("task").strings(s.rows);
+    write_target(w, s.so.target);
+    w.key("singular").value(r.singular).key("rank").value(r.rank).key("rank_max").value(s.rank_max);
+    w.key("tolerance").value(r.tolerance).key("sigma_min");
+    r.sigma_min ? w.value(*r.sigma_min) : w.null();
+    w.key("singular_values").vector(r.singular_values);
+    w.key("lost_directions").columns(r.lost_directions);
+    w.key("null_motions").columns(r.null_motions);
+  }
+
+  void write_table(const Input&, const Record& rec, std::string& out) const {
+    const SingularityCheck& r = rec.r;
+    const int p = s.p;
+    if (!s.so.target.is_tool) out += "target: " + describe_target(s.so.target, p) + "\n";
+    out += std::string(r.singular ? "singular" : "not singular") + ": rank " +
+           std::to_string(r.rank) + " of rank_max " + std::to_string(s.rank_max) + " (task " +
+           s.task_text + ")\n";
+    out += "sigma_min (sigma_" + std::to_string(s.rank_max) +
+           "): " + (r.sigma_min ? table_number(*r.sigma_min, p) : std::string("none")) +
+           "   tolerance: " + table_number(r.tolerance, p) + "\n";
     if (r.lost_directions.cols()) {
       std::vector<std::string> cols;
       for (Eigen::Index i = 0; i < r.lost_directions.cols(); ++i)
         cols.push_back("d" + std::to_string(i + 1));
-      s += "lost directions (the arm cannot move along these):\n" +
-           format_matrix(r.lost_directions, rows, cols, p);
+      out += "lost directions (the arm cannot move along these):\n" +
+             format_matrix(r.lost_directions, s.rows, cols, p);
     }
     if (r.null_motions.cols()) {
       std::vector<std::string> cols;
       for (Eigen::Index i = 0; i < r.null_motions.cols(); ++i)
         cols.push_back("n" + std::to_string(i + 1));
-      s += "null motions (joint rates that move nothing):\n" +
-           format_matrix(r.null_motions, joint_labels(robot.dof()), cols, p);
+      out += "null motions (joint rates that move nothing):\n" +
+             format_matrix(r.null_motions, joint_labels(s.robot.dof()), cols, p);
     }
-    s += "\n";
-  });
-  if (o.fail_if_singular && singular > 0)
-    throw CheckFailed(std::to_string(singular) + " of " + std::to_string(total) +
-                      " configurations singular (--fail-if-singular)");
+    out += "\n";
+  }
+
+  void observe(const Input&, const Record& rec) {
+    ++total;
+    if (rec.r.singular) ++singular;
+  }
+
+  void finish() {
+    if (fail_if_singular && singular > 0)
+      throw CheckFailed(std::to_string(singular) + " of " + std::to_string(total) +
+                        " configurations singular (--fail-if-singular)");
+  }
+};
+
+void run_check(const SingularityCliOptions& o) {
+  Check cmd{{}, setup_check(o), o.fail_if_singular};
+  run_stream(o.common, cmd.s.robot, cmd);
 }
 
 void progress_bar(double fraction) {

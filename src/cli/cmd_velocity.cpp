@@ -16,6 +16,66 @@ namespace {
 struct VelocityOptions : AnalysisOptions {
   std::string qd;
 };
+
+struct Velocity : StreamHooks {
+  struct Record {
+    TaskJacobian tj;
+    const Eigen::VectorXd* qd_given = nullptr;  // the record's "qd", else --qd
+    Eigen::VectorXd v;
+    Eigen::Vector3d position;
+  };
+  Robot robot;
+  Target t;
+  Task task;
+  std::optional<Eigen::VectorXd> qd_option;  // as given
+  Eigen::VectorXd unit;                      // rad(/s) per given unit
+  std::vector<std::string> names;
+  bool deg = false;
+  int p = 0;
+
+  // Setup: everything per run.
+  Velocity(const VelocityOptions& o, Robot r)
+      : robot(std::move(r)),
+        t(resolve_target(robot, o.target, false)),
+        task(resolve_task(o.task)),
+        unit(joint_unit(robot, o.common.deg)),
+        names(task.names()),
+        deg(o.common.deg),
+        p(o.common.precision) {
+    if (!o.qd.empty()) qd_option = parse_vector_option(o.qd, "--qd", robot.dof(), "joint rates");
+    if (!qd_option && !o.common.q.empty())
+      throw UsageError("--qd: expected joint rates with --q (per-record \"qd\" only on stdin)");
+  }
+
+  InputKeys keys() const {
+    InputKeys k;
+    k.qd_size = robot.dof();
+    k.qd_option = qd_option.has_value();
+    return k;
+  }
+
+  Record make_record() const {
+    return {TaskJacobian(robot, task), nullptr, Eigen::VectorXd(), Eigen::Vector3d::Zero()};
+  }
+
+  void compute(const Input& in, Record& r) const {
+    r.tj.compute(robot, t, task, in.q);
+    r.qd_given = in.qd ? &*in.qd : &*qd_option;
+    r.v = task_velocity(r.tj.Jt, r.qd_given->cwiseProduct(unit));
+    r.position = target_position(r.tj.f, t);
+  }
+
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    w.key("qd").vector(*r.qd_given).key("task").strings(names);
+    write_target(w, t);
+    w.key("position").vector(r.position).key("v").vector(r.v);
+  }
+
+  void write_table(const Input&, const Record& r, std::string& s) const {
+    s += "velocity of the " + describe_target(t, p) + " for qd = " + format_vector(*r.qd_given, p) +
+         (deg ? " (deg/s)" : "") + ", world axes:\n" + format_matrix(r.v, names, {}, p) + "\n";
+  }
+};
 }  // namespace
 
 void add_velocity(CLI::App& app, Registry& registry) {
@@ -25,48 +85,20 @@ void add_velocity(CLI::App& app, Registry& registry) {
   add_analysis_options(sub, *o);
   sub->add_option("--qd", o->qd,
                   "joint velocity, n comma-separated rates (rad/s revolute, length/s prismatic; "
-                  "deg/s with --deg); the same for every configuration")
-      ->required();
+                  "deg/s with --deg); the same for every configuration, unless a stdin line "
+                  "{\"q\": [...], \"qd\": [...]} gives its own");
   sub->footer(
       "v (vx,vy,vz) is the velocity of the tool origin or of the point, w (wx,wy,wz) the angular\n"
-      "velocity of its link, in world axes; --task picks and orders the rows.\n\n"
+      "velocity of its link, in world axes; --task picks and orders the rows. On stdin a line\n"
+      "{\"q\": [...], \"qd\": [...]} carries its own joint rates (then --qd is optional).\n\n"
       "Examples:\n"
       "  moro-cli velocity robots/planar_2r.yaml --q=0,pi/2 --qd=1,0 --task=vx,vy\n"
-      "  moro-cli velocity robots/puma560.yaml --q=0,0,0,0,0,0 --qd=0,1,0,0,0,0 --format=json");
-  registry.push_back(
-      {sub, [o]() {
-         const Robot robot = load(o->common);
-         const Target t = resolve_target(robot, o->target, false);
-         const Task task = resolve_task(o->task);
-         const int n = robot.dof(), p = o->common.precision;
-         const Eigen::VectorXd qd_given = parse_vector_option(o->qd, "--qd", n, "joint rates");
-         const Eigen::VectorXd qd = qd_given.cwiseProduct(joint_unit(robot, o->common.deg));
-         const std::vector<std::string> names = task.names();
-         Output out;
-         Frames f(n);
-         Jacobian J(6, n);
-         Eigen::MatrixXd Jt(task.size(), n);
-         JsonWriter w(out.buffer(), p);
-         const bool json = o->common.fmt() == Format::Json;
-         for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
-           forward(robot, c.q, f);
-           jacobian(robot, f, t, J);
-           task_jacobian(J, task, Jt);
-           const Eigen::VectorXd v = task_velocity(Jt, qd);
-           if (json) {
-             w.begin_object().key("q").vector(c.given).key("qd").vector(qd_given);
-             w.key("task").strings(names);
-             write_target(w, t);
-             w.key("position").vector(target_position(f, t)).key("v").vector(v);
-             w.end_object().end_line();
-             return;
-           }
-           out.buffer() += table_header(robot, o->common, c) + "velocity of the " +
-                           describe_target(t, p) + " for qd = " + format_vector(qd_given, p) +
-                           (o->common.deg ? " (deg/s)" : "") + ", world axes:\n" +
-                           format_matrix(v, names, {}, p) + "\n";
-         });
-       }});
+      "  moro-cli velocity robots/puma560.yaml --q=0,0,0,0,0,0 --qd=0,1,0,0,0,0 --format=json\n"
+      "  echo '{\"q\": [0, 1.5], \"qd\": [1, 0]}' | moro-cli velocity robots/planar_2r.yaml");
+  registry.push_back({sub, [o]() {
+                        Velocity cmd(*o, load(o->common));
+                        run_stream(o->common, cmd.robot, cmd);
+                      }});
 }
 
 }  // namespace moro::cli

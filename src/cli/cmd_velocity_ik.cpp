@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "configuration.hpp"
 #include "errors.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
@@ -52,6 +53,7 @@ RateLimits parse_rate_limits(const std::string& text, int n) {
     double lo, hi;
     if (colon == std::string::npos) {
       hi = number(item, opt);
+      check_magnitudes({hi}, opt + " (q" + std::to_string(i + 1) + ")");
       lo = -hi;
       if (!(hi >= 0) || !std::isfinite(hi))
         throw UsageError(opt + ": expected a finite limit >= 0 for q" + std::to_string(i + 1) +
@@ -59,6 +61,7 @@ RateLimits parse_rate_limits(const std::string& text, int n) {
     } else {
       lo = number(item.substr(0, colon), opt);
       hi = number(item.substr(colon + 1), opt);
+      check_magnitudes({lo, hi}, opt + " (q" + std::to_string(i + 1) + " lo:hi)");
       if (!(lo <= hi) || std::isnan(lo) || std::isnan(hi))
         throw UsageError(opt + ": expected lo:hi with lo <= hi for q" + std::to_string(i + 1) +
                          ", got '" + item + "'");
@@ -74,6 +77,140 @@ std::string joint_list(const std::vector<int>& joints) {
   for (int j : joints) s += (s.empty() ? "q" : ", q") + std::to_string(j);
   return s.empty() ? "none" : s;
 }
+
+// Everything per run: robot, task, target, --v, the solver options and rank_max (once).
+struct IkSetup {
+  Robot robot;
+  Target t;
+  Task task;
+  std::optional<Eigen::VectorXd> v;  // --v
+  VelocityIkOptions opt;
+  RankMax rm;
+  Eigen::VectorXd scale;  // joint rates out: rad/s, or deg/s for revolute joints with --deg
+  std::vector<std::string> names;
+  const char* method = "";
+  bool deg = false;
+  int p = 0;
+};
+
+IkSetup setup_velocity_ik(const IkOptions& o) {
+  Robot robot = load(o.common);
+  IkSetup s{std::move(robot), {}, {}, {}, {}, {}, {}, {}, "", o.common.deg, o.common.precision};
+  s.t = resolve_target(s.robot, o.target, false);
+  s.task = resolve_task(o.task);
+  const int n = s.robot.dof(), m = s.task.size();
+  if (!o.v.empty()) s.v = parse_vector_option(o.v, "--v", m, "task velocity values");
+  if (!s.v && !o.common.q.empty())
+    throw UsageError("--v: expected a task velocity with --q (per-record \"v\" only on stdin)");
+  VelocityIkOptions& opt = s.opt;
+  opt.sv_tol = resolve_tolerance(o.task.tol, "--sv-tol");
+  opt.residual_tol = *resolve_tolerance(o.residual_tol, "--tol");
+  if (!o.damping.empty()) {
+    opt.damping = number(o.damping, "--damping");
+    if (!(*opt.damping > 0) || !std::isfinite(*opt.damping))
+      throw UsageError("--damping: expected a finite lambda > 0, got '" + o.damping + "'");
+  }
+  if (!o.limits.empty()) opt.limits = parse_rate_limits(o.limits, n);
+  s.rm = estimate_rank_max(s.robot, s.task, s.t);
+  opt.rank_max = s.rm.rank_max;
+  s.names = s.task.names();
+  s.scale = joint_unit(s.robot, o.common.deg).cwiseInverse();
+  if (o.common.deg && opt.limits) {
+    opt.limits->lo = opt.limits->lo.cwiseQuotient(s.scale);
+    opt.limits->hi = opt.limits->hi.cwiseQuotient(s.scale);
+  }
+  s.method = opt.damping ? "damped least squares" : "pseudo-inverse";
+  return s;
+}
+
+struct VelocityIkCmd : StreamHooks {
+  struct Record {
+    TaskJacobian tj;
+    const Eigen::VectorXd* v = nullptr;  // the record's "v", else --v
+    VelocityIk ik;
+    Eigen::VectorXd qd;  // in the output unit
+    RankInfo info;       // of the task Jacobian: condition, sigma_min
+  };
+  IkSetup s;
+  bool fail_if_unreachable = false;
+  long unreachable = 0, first_line = -1;
+
+  InputKeys keys() const {
+    InputKeys k;
+    k.v_size = s.task.size();
+    k.v_option = s.v.has_value();
+    return k;
+  }
+
+  Record make_record() const { return {TaskJacobian(s.robot, s.task), nullptr, {}, {}, {}}; }
+
+  // The solve at one configuration, and the conditioning of its task Jacobian.
+  void compute(const Input& in, Record& r) const {
+    r.tj.compute(s.robot, s.t, s.task, in.q);
+    r.v = in.v ? &*in.v : &*s.v;
+    r.ik = velocity_ik(r.tj.Jt, *r.v, s.opt);
+    r.qd = r.ik.qd.cwiseProduct(s.scale);
+    r.info = analyse_rank(r.tj.Jt, s.opt.sv_tol, s.rm.rank_max);
+  }
+
+  // sigma_min: the singular value at index rank_max - 1 (none when rank_max = 0).
+  std::optional<double> sigma_min(const Record& r) const {
+    if (s.rm.rank_max <= 0 || s.rm.rank_max > r.info.singular_values.size()) return std::nullopt;
+    return r.info.singular_values(s.rm.rank_max - 1);
+  }
+
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    const VelocityIk& ik = r.ik;
+    w.key("task").strings(s.names);
+    if (!s.t.is_tool) write_target(w, s.t);
+    w.key("v").vector(*r.v).key("qd").vector(r.qd).key("achieved").vector(ik.achieved);
+    w.key("residual").value(ik.residual).key("within_tol").value(ik.within_tol);
+    w.key("residual_tolerance").value(s.opt.residual_tol);
+    w.key("rank").value(ik.rank).key("rank_max").value(s.rm.rank_max);
+    w.key("singular").value(ik.rank < s.rm.rank_max);
+    w.key("condition");
+    r.info.condition ? w.value(*r.info.condition) : w.null();
+    w.key("sigma_min");
+    const std::optional<double> smin = sigma_min(r);
+    smin ? w.value(*smin) : w.null();
+    w.key("method").value(s.method);
+    if (s.opt.damping) w.key("damping").value(*s.opt.damping);
+    w.key("sv_tolerance").value(ik.tolerance).key("clipped").integers(ik.clipped);
+  }
+
+  void write_table(const Input&, const Record& r, std::string& out) const {
+    const int n = s.robot.dof(), m = s.task.size(), p = s.p;
+    const VelocityIk& ik = r.ik;
+    Eigen::MatrixXd tv(m, 2);
+    tv.col(0) = *r.v;
+    tv.col(1) = ik.achieved;
+    out += "velocity-ik (" + std::string(s.method) +
+           (s.opt.damping ? ", lambda " + table_number(*s.opt.damping, p) : std::string()) +
+           ") for the " + describe_target(s.t, p) + ":\n";
+    out += format_matrix(tv, s.names, {"desired", "achieved"}, p);
+    out += "joint velocity" + std::string(s.deg ? " (deg/s for revolute joints)" : "") + ":\n" +
+           format_matrix(r.qd, joint_labels(n), {}, p);
+    out += "residual ||J qd - v||: " + small_number(ik.residual, p) +
+           (ik.within_tol ? " (within " : " (NOT within ") + small_number(s.opt.residual_tol, p) +
+           ")   rank " + std::to_string(ik.rank) + " of rank_max " + std::to_string(s.rm.rank_max) +
+           "   clipped: " + joint_list(ik.clipped) + "\n";
+    const std::optional<double> smin = sigma_min(r);
+    out += "condition: " + (r.info.condition ? table_number(*r.info.condition, p) : "inf") +
+           "   sigma_min (sigma_" + std::to_string(s.rm.rank_max) +
+           "): " + (smin ? small_number(*smin, p) : std::string("none")) + "\n\n";
+  }
+
+  void observe(const Input& in, const Record& r) {
+    if (!r.ik.within_tol && unreachable++ == 0) first_line = in.line;
+  }
+
+  void finish() {
+    if (fail_if_unreachable && unreachable > 0)
+      throw CheckFailed(
+          std::to_string(unreachable) + " configuration(s) with residual above --tol " +
+          "(first: " + (first_line > 0 ? "stdin line " + std::to_string(first_line) : "--q") + ")");
+  }
+};
 }  // namespace
 
 void add_velocity_ik(CLI::App& app, Registry& registry) {
@@ -83,8 +220,8 @@ void add_velocity_ik(CLI::App& app, Registry& registry) {
   add_analysis_options(sub, *o);
   sub->add_option("--v", o->v,
                   "desired task velocity, m comma-separated values in --task row order "
-                  "(length/s, rad/s); the same for every configuration")
-      ->required();
+                  "(length/s, rad/s); the same for every configuration, unless a stdin line "
+                  "{\"q\": [...], \"v\": [...]} gives its own");
   sub->add_option("--damping", o->damping,
                   "damped least squares with lambda > 0 (gains sigma/(sigma^2+lambda^2)); "
                   "default: pseudo-inverse thresholded at the rank");
@@ -100,88 +237,17 @@ void add_velocity_ik(CLI::App& app, Registry& registry) {
                 "exit 1 if any configuration's residual exceeds --tol (records still written)");
   sub->footer(
       "Without damping or limits qd is the minimum-norm least-squares solution J^+ v; with\n"
-      "--qd-limits each rate is clipped afterwards and `achieved` = J qd shows the effect.\n\n"
+      "--qd-limits each rate is clipped afterwards and `achieved` = J qd shows the effect.\n"
+      "condition and sigma_min (sigma_r, r = rank_max) tell how close q is to a singularity.\n"
+      "On stdin a line {\"q\": [...], \"v\": [...]} carries its own v (then --v is optional).\n\n"
       "Examples:\n"
       "  moro-cli velocity-ik robots/planar_3r.yaml --q=0.2,0.8,-0.4 --task=vx,vy --v=0.1,0\n"
       "  moro-cli velocity-ik robots/puma560.yaml --q=0,0.5,-0.3,0,0.4,0 --v=0,0,0.1,0,0,0 \\\n"
       "      --damping=0.01 --qd-limits=2 --format=json");
-  registry.push_back(
-      {sub, [o]() {
-         const Robot robot = load(o->common);
-         const Target t = resolve_target(robot, o->target, false);
-         const Task task = resolve_task(o->task);
-         const int n = robot.dof(), m = task.size(), p = o->common.precision;
-         const Eigen::VectorXd v = parse_vector_option(o->v, "--v", m, "task velocity values");
-         VelocityIkOptions opt;
-         opt.sv_tol = resolve_tolerance(o->task.tol, "--sv-tol");
-         opt.residual_tol = *resolve_tolerance(o->residual_tol, "--tol");
-         if (!o->damping.empty()) {
-           opt.damping = number(o->damping, "--damping");
-           if (!(*opt.damping > 0) || !std::isfinite(*opt.damping))
-             throw UsageError("--damping: expected a finite lambda > 0, got '" + o->damping + "'");
-         }
-         if (!o->limits.empty()) opt.limits = parse_rate_limits(o->limits, n);
-         const RankMax rm = estimate_rank_max(robot, task, t);
-         opt.rank_max = rm.rank_max;
-         const std::vector<std::string> names = task.names();
-         // Joint rates come out in rad/s, or deg/s for revolute joints with --deg.
-         const Eigen::VectorXd scale = joint_unit(robot, o->common.deg).cwiseInverse();
-         if (o->common.deg && opt.limits) {
-           opt.limits->lo = opt.limits->lo.cwiseQuotient(scale);
-           opt.limits->hi = opt.limits->hi.cwiseQuotient(scale);
-         }
-         const char* method = opt.damping ? "damped least squares" : "pseudo-inverse";
-         Output out;
-         Frames f(n);
-         Jacobian J(6, n);
-         Eigen::MatrixXd Jt(m, n);
-         JsonWriter w(out.buffer(), p);
-         const bool json = o->common.fmt() == Format::Json;
-         long unreachable = 0, first_line = -1;
-         for_each_configuration(o->common, robot, out, [&](const Configuration& c) {
-           forward(robot, c.q, f);
-           jacobian(robot, f, t, J);
-           task_jacobian(J, task, Jt);
-           const VelocityIk ik = velocity_ik(Jt, v, opt);
-           if (!ik.within_tol && unreachable++ == 0) first_line = c.line;
-           const Eigen::VectorXd qd = ik.qd.cwiseProduct(scale);
-           if (json) {
-             w.begin_object().key("q").vector(c.given).key("task").strings(names);
-             if (!t.is_tool) write_target(w, t);
-             w.key("v").vector(v).key("qd").vector(qd).key("achieved").vector(ik.achieved);
-             w.key("residual").value(ik.residual).key("within_tol").value(ik.within_tol);
-             w.key("residual_tolerance").value(opt.residual_tol);
-             w.key("rank").value(ik.rank).key("rank_max").value(rm.rank_max);
-             w.key("singular").value(ik.rank < rm.rank_max);
-             w.key("method").value(method);
-             if (opt.damping) w.key("damping").value(*opt.damping);
-             w.key("sv_tolerance").value(ik.tolerance).key("clipped").integers(ik.clipped);
-             w.end_object().end_line();
-             return;
-           }
-           Eigen::MatrixXd tv(m, 2);
-           tv.col(0) = v;
-           tv.col(1) = ik.achieved;
-           std::string& s = out.buffer();
-           s += table_header(robot, o->common, c) + "velocity-ik (" + method +
-                (opt.damping ? ", lambda " + table_number(*opt.damping, p) : std::string()) +
-                ") for the " + describe_target(t, p) + ":\n";
-           s += format_matrix(tv, names, {"desired", "achieved"}, p);
-           s += "joint velocity" +
-                std::string(o->common.deg ? " (deg/s for revolute joints)" : "") + ":\n" +
-                format_matrix(qd, joint_labels(n), {}, p);
-           s += "residual ||J qd - v||: " + small_number(ik.residual, p) +
-                (ik.within_tol ? " (within " : " (NOT within ") +
-                small_number(opt.residual_tol, p) + ")   rank " + std::to_string(ik.rank) +
-                " of rank_max " + std::to_string(rm.rank_max) +
-                "   clipped: " + joint_list(ik.clipped) + "\n\n";
-         });
-         if (o->fail_if_unreachable && unreachable > 0)
-           throw CheckFailed(
-               std::to_string(unreachable) + " configuration(s) with residual above --tol " +
-               "(first: " + (first_line > 0 ? "stdin line " + std::to_string(first_line) : "--q") +
-               ")");
-       }});
+  registry.push_back({sub, [o]() {
+                        VelocityIkCmd cmd{{}, setup_velocity_ik(*o), o->fail_if_unreachable};
+                        run_stream(o->common, cmd.s.robot, cmd);
+                      }});
 }
 
 }  // namespace moro::cli

@@ -34,6 +34,13 @@ class JsonWriter {
   JsonWriter& columns(const Eigen::Ref<const Eigen::MatrixXd>& M);
   JsonWriter& strings(const std::vector<std::string>& items);
   JsonWriter& integers(const std::vector<int>& items);
+  // Appends fields written beforehand ("k":v,... without braces, see constant_fields) to the
+  // open object, after at least one field of it.
+  JsonWriter& fields(std::string_view text) {
+    out_.push_back(',');
+    out_.append(text);
+    return *this;
+  }
   // Ends the record: a newline after the top-level object.
   void end_line() { out_.push_back('\n'); }
 

@@ -1,9 +1,13 @@
 // moro-cli: parses the command line, runs the chosen subcommand, and maps every error kind to
 // its documented exit code, here and only here.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "errors.hpp"
@@ -35,6 +39,59 @@ std::string subcommand_problem(int argc, char** argv, const moro::cli::Registry&
   for (const auto& c : registry)
     if (c.app->check_name(first)) return "";
   return "unknown subcommand '" + first + "'; expected one of " + names;
+}
+}  // namespace
+
+namespace {
+// Levenshtein distance, for "did you mean" hints on misspelt options.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// What CLI11 would accept or misread among the subcommand's arguments, checked before it
+// parses them: an unknown option (with the nearest known one), and a flag given a value
+// ("--deg=false" would read degrees as radians).
+void check_arguments(const CLI::App& sub, int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() < 2 || arg[0] != '-' || arg == "-h" || arg == "--help") continue;
+    if (arg[1] != '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.'))
+      continue;  // a negative number, the value of the option before it
+    const size_t eq = arg.find('=');
+    const std::string name = arg.substr(0, eq);
+    const CLI::Option* opt = nullptr;
+    for (const CLI::Option* o : sub.get_options())
+      if (!o->get_positional() && o->check_name(name)) opt = o;
+    if (!opt) {
+      if (i > 2 && arg[1] != '-') continue;  // e.g. --q -0.5: CLI11 says what is wrong
+      std::string best;
+      size_t best_d = std::string::npos;
+      for (const CLI::Option* o : sub.get_options()) {
+        if (o->get_positional()) continue;
+        const std::string known = o->get_name();
+        const size_t d = edit_distance(name, known);
+        if (d < best_d) best_d = d, best = known;
+      }
+      const bool close = !best.empty() && best_d <= std::max<size_t>(2, name.size() / 3);
+      throw moro::cli::UsageError("unknown option '" + name + "'" +
+                                  (close ? "; did you mean " + best + "?" : ""));
+    }
+    if (opt->get_expected_max() == 0 && eq != std::string::npos)
+      throw moro::cli::UsageError(opt->get_name() + " is a flag and takes no value, got '" +
+                                  arg.substr(0, 60) + "'");
+  }
 }
 }  // namespace
 
@@ -76,17 +133,24 @@ int main(int argc, char** argv) {
   add_velocity_ik(app, registry);
   add_singularities(app, registry);
 
+  // Usage errors name the subcommand: "moro-cli rank: --tol: ...".
+  const Command* chosen = nullptr;
+  if (argc >= 2)
+    for (const Command& c : registry)
+      if (c.app->check_name(argv[1])) chosen = &c;
+  const std::string who = chosen ? "moro-cli " + chosen->app->get_name() + ": " : "";
+  const std::string hint = chosen ? " (see 'moro-cli " + chosen->app->get_name() + " --help')"
+                                  : " (see 'moro-cli --help')";
   try {
+    if (chosen) check_arguments(*chosen->app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     const std::string problem = subcommand_problem(argc, argv, registry);
     if (!problem.empty()) return fail(2, problem + " (see 'moro-cli --help')");
-    std::string hint;
-    for (const Command& c : registry)
-      if (c.app->parsed()) hint = " (see 'moro-cli " + c.app->get_name() + " --help')";
-    if (hint.empty()) hint = " (see 'moro-cli --help')";
-    return fail(2, e.what() + hint);
+    return fail(2, who + e.what() + hint);
+  } catch (const UsageError& e) {
+    return fail(2, who + e.what() + hint);
   }
   try {
     for (const Command& c : registry)
@@ -99,11 +163,13 @@ int main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     return fail(4, e.what());
   } catch (const UsageError& e) {
-    return fail(2, e.what());
+    return fail(2, who + e.what());
   } catch (const CheckFailed& e) {
     return fail(1, e.what());
   } catch (const std::invalid_argument& e) {
-    return fail(2, e.what());
+    // The library's own checks: every user-caused path is a UsageError, ConfigError or
+    // RobotFileError before it gets there, so this is a bug.
+    return fail(5, "internal error: " + std::string(e.what()));
   } catch (const std::bad_alloc&) {
     return fail(5, "out of memory");
   } catch (const std::exception& e) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "json_writer.hpp"
+
 namespace moro::cli {
 
 std::string table_number(double v, int precision, double scale) {
@@ -64,12 +66,23 @@ std::string format_vector(const Eigen::Ref<const Eigen::VectorXd>& v, int precis
   return out + "]";
 }
 
+std::string format_configuration(const Eigen::Ref<const Eigen::VectorXd>& q, int precision) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (i) out += ", ";
+    append_number(out, q(i) + 0.0, precision);
+  }
+  return out + "]";
+}
+
 std::vector<std::string> joint_labels(int n) {
   std::vector<std::string> out;
   for (int i = 1; i <= n; ++i) out.push_back("q" + std::to_string(i));
   return out;
 }
 
-std::vector<std::string> row_labels() { return {"vx", "vy", "vz", "wx", "wy", "wz"}; }
+std::vector<std::string> row_labels() {
+  return {"vx", "vy", "vz", "wx", "wy", "wz"};
+}
 
 }  // namespace moro::cli

@@ -21,6 +21,11 @@ std::string format_matrix(const Eigen::Ref<const Eigen::MatrixXd>& M,
 // "[0.1, 0.2]" with table_number formatting.
 std::string format_vector(const Eigen::Ref<const Eigen::VectorXd>& v, int precision);
 
+// A configuration (or joint values) "[0.1, 1.5707963267948966]": the shortest text that reads
+// back to each value, so that a configuration copied from a table is the same configuration;
+// `precision` significant digits when given (> 0).
+std::string format_configuration(const Eigen::Ref<const Eigen::VectorXd>& q, int precision);
+
 // q1..qn, or the names given.
 std::vector<std::string> joint_labels(int n);
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "common.hpp"
+#include "configuration.hpp"
 #include "errors.hpp"
 #include "moro/robot_file.hpp"
 
@@ -49,15 +49,16 @@ Eigen::VectorXd parse_vector_option(const std::string& text, const std::string& 
   if (static_cast<int>(values.size()) != size)
     throw UsageError(option + ": expected " + std::to_string(size) + " " + what + ", got " +
                      std::to_string(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-    if (!std::isfinite(values[i]))
-      throw UsageError(option + ": expected finite numbers, got a non-finite value at position " +
-                       std::to_string(i + 1));
+  check_magnitudes(values, option);
   return Eigen::Map<const Eigen::VectorXd>(values.data(), size);
 }
 
-const char* tolerance_source(const RankInfo& info) {
-  return info.tolerance_given ? "given" : "default: max(m,n)*eps*sigma_max";
+const char* tolerance_source(bool given) {
+  return given ? "given" : "default";
+}
+
+std::string rank_max_preamble(const RankMax& rm) {
+  return "rank_max: " + rm.method() + "\n\n";
 }
 
 std::string small_number(double v, int precision) {

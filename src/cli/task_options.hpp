@@ -8,10 +8,12 @@
 #include <optional>
 #include <string>
 
-#include "common.hpp"
+#include "common_options.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
+#include "moro/kinematics.hpp"
+#include "target_options.hpp"
 
 namespace moro::cli {
 
@@ -42,12 +44,33 @@ Task resolve_task(const TaskOptions& t);
 std::optional<double> resolve_tolerance(const std::string& text, const std::string& option);
 
 // A comma list of exactly `size` finite numbers (expressions allowed) for `option`, e.g. --qd.
-// Throws UsageError "--qd: expected 6 joint rates, got 5".
+// Throws UsageError "--qd: expected 6 joint rates, got 5"; magnitudes above 1e100 are refused.
 Eigen::VectorXd parse_vector_option(const std::string& text, const std::string& option, int size,
                                     const std::string& what);
 
-// "given" or "default: max(m,n)*eps*sigma_max", the JSON tolerance_source.
-const char* tolerance_source(const RankInfo& info);
+// The JSON tolerance_source: the token "given" (--tol) or "default" (max(m,n)*eps*sigma_max).
+const char* tolerance_source(bool given);
+
+// The JSON rank_max_method: a token; the sentence (RankMax::method()) goes once into tables
+// (rank_max_preamble) and docs/cli.md.
+constexpr const char* kRankMaxMethod = "sampled";
+// "rank_max: <how it was estimated>\n\n", the table preamble of rank and nullspace.
+std::string rank_max_preamble(const RankMax& rm);
+
+// The task Jacobian at q: the workspace of a record (frames, J, the --task rows of J), computed
+// the same way by every task-Jacobian command. A Jacobian frame option would apply here.
+struct TaskJacobian {
+  Frames f;
+  Jacobian J;
+  Eigen::MatrixXd Jt;
+  TaskJacobian(const Robot& robot, const Task& task)
+      : f(robot.dof()), J(6, robot.dof()), Jt(task.size(), robot.dof()) {}
+  void compute(const Robot& robot, const Target& t, const Task& task, const Eigen::VectorXd& q) {
+    forward(robot, q, f);
+    jacobian(robot, f, t, J);
+    task_jacobian(J, task, Jt);
+  }
+};
 
 // A number for a table that keeps tiny values (tolerances, residuals) instead of showing 0:
 // `precision` significant digits (default 6).
@@ -57,9 +80,8 @@ std::string small_number(double v, int precision);
 // without braces) and appended with append_fields after at least one field of the record:
 // escaping a long string a million times is a measurable part of a rank stream.
 std::string constant_fields(const std::function<void(JsonWriter&)>& write);
-inline void append_fields(std::string& record, const std::string& fields) {
-  record += ',';
-  record += fields;
+inline void append_fields(JsonWriter& record, const std::string& fields) {
+  record.fields(fields);
 }
 
 // JSON fields naming the target: "target": "tool", or "target": "point", "link", "point".
@@ -67,7 +89,6 @@ void write_target(JsonWriter& w, const Target& t);
 
 // The rank part of a table record (singular values, rank, rank_max, condition, ...), shared by
 // rank and nullspace; defined in cmd_rank.cpp.
-std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
-                       const std::string& rank_max_method, int p);
+std::string rank_table(const Task& task, const Target& t, const RankInfo& info, int p);
 
 }  // namespace moro::cli

@@ -263,6 +263,18 @@ std::string random_configuration_line(std::mt19937_64& rng) {
   return line;
 }
 
+// The configuration grammar (src/cli/configuration.hpp) with a count check, as the stream driver
+// uses it: "" or what is wrong.
+std::string parse_configuration(const std::string& line, int n, std::vector<double>& out,
+                                const moro::cli::Grammar& g = {}) {
+  moro::cli::ParsedLine parsed;
+  std::string err = moro::cli::parse_line(line.data(), line.data() + line.size(), g, parsed);
+  out = parsed.q;
+  if (err.empty() && static_cast<int>(out.size()) != n)
+    err = "expected " + std::to_string(n) + " joint values, got " + std::to_string(out.size());
+  return err;
+}
+
 TEST(FuzzParsers, ConfigurationLinesParseOrSayWhatIsExpected) {
   std::mt19937_64 rng(0xBEEF);
   int accepted = 0, rejected = 0;
@@ -270,8 +282,11 @@ TEST(FuzzParsers, ConfigurationLinesParseOrSayWhatIsExpected) {
   for (int it = 0; it < 20000; ++it) {
     const int n = std::uniform_int_distribution<int>(1, 9)(rng);
     const std::string line = it % 2 ? random_configuration_line(rng) : near_valid_line(n, rng);
-    const std::string err =
-        moro::cli::parse_configuration(line.data(), line.data() + line.size(), n, out);
+    moro::cli::Grammar g;  // every grammar variant: --q (expressions), qd/v keys
+    g.expressions = it % 3 == 0;
+    g.qd = it % 5 == 0;
+    g.v = it % 7 == 0;
+    const std::string err = parse_configuration(line, n, out, g);
     if (err.empty()) {
       ++accepted;
       ASSERT_EQ(static_cast<int>(out.size()), n) << escaped(line);
@@ -305,12 +320,47 @@ TEST(FuzzParsers, ConfigurationRoundTripsPrintedDoubles) {
       line.append(buf, res.ptr);
     }
     line += style == 2 ? "]" : style == 3 ? "]}" : "";
-    const std::string err =
-        moro::cli::parse_configuration(line.data(), line.data() + line.size(), n, out);
-    ASSERT_EQ(err, "") << line;
-    for (int i = 0; i < n; ++i)
-      ASSERT_EQ(out[static_cast<size_t>(i)], q[static_cast<size_t>(i)]) << line;
+    for (const bool expressions : {false, true}) {  // --q reads plain numbers the same way
+      moro::cli::Grammar g;
+      g.expressions = expressions;
+      const std::string err = parse_configuration(line, n, out, g);
+      ASSERT_EQ(err, "") << line;
+      for (int i = 0; i < n; ++i)
+        ASSERT_EQ(out[static_cast<size_t>(i)], q[static_cast<size_t>(i)]) << line;
+    }
   }
+}
+
+TEST(FuzzParsers, ConfigurationGrammarExpressionsOnlyWhereAllowed) {
+  std::vector<double> out;
+  moro::cli::Grammar q_option;
+  q_option.expressions = true;
+  EXPECT_EQ(parse_configuration("pi/2, -pi/4", 2, out, q_option), "");
+  EXPECT_EQ(out, (std::vector<double>{M_PI / 2, -M_PI / 4}));
+  EXPECT_EQ(parse_configuration("0.5 2*0.25", 2, out, q_option), "");
+  EXPECT_EQ(out, (std::vector<double>{0.5, 0.5}));
+  // stdin lines are plain numbers only
+  EXPECT_NE(parse_configuration("pi/2 0", 2, out), "");
+  EXPECT_NE(parse_configuration("1,,2", 2, out, q_option).find("empty"), std::string::npos);
+  EXPECT_NE(parse_configuration("nan 0", 2, out, q_option).find("NaN"), std::string::npos);
+}
+
+TEST(FuzzParsers, ConfigurationGrammarPerRecordRates) {
+  moro::cli::Grammar g;
+  g.qd = true;
+  moro::cli::ParsedLine p;
+  const std::string line = R"({"q": [0.5, 1], "qd": [2, -3], "v": [9]})";
+  ASSERT_EQ(moro::cli::parse_line(line.data(), line.data() + line.size(), g, p), "");
+  EXPECT_EQ(p.q, (std::vector<double>{0.5, 1}));
+  ASSERT_TRUE(p.qd.has_value());
+  EXPECT_EQ(*p.qd, (std::vector<double>{2, -3}));
+  EXPECT_FALSE(p.v.has_value());  // not asked for: ignored like any other key
+  const std::string dup = R"({"q": [0], "qd": [1], "qd": [2]})";
+  EXPECT_NE(moro::cli::parse_line(dup.data(), dup.data() + dup.size(), g, p).find("one \"qd\""),
+            std::string::npos);
+  const std::string bad = R"({"q": [0], "qd": "fast"})";
+  EXPECT_EQ(moro::cli::parse_line(bad.data(), bad.data() + bad.size(), g, p).rfind("expected", 0),
+            0u);
 }
 
 }  // namespace

@@ -1,0 +1,60 @@
+#include "common_options.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "moro/robot_file.hpp"
+
+namespace moro::cli {
+
+CLI::Validator integer_in(int lo, int hi, const std::string& what, const std::string& name) {
+  return CLI::Validator(
+      [=](std::string& s) -> std::string {
+        int v = 0;
+        const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (res.ec != std::errc() || res.ptr != s.data() + s.size() || v < lo || v > hi)
+          return "expected " + what + ", got '" + s.substr(0, 40) + "'";
+        return "";
+      },
+      name);
+}
+
+void add_common_options(CLI::App* sub, CommonOptions& o, bool with_q) {
+  sub->add_option("ROBOT", o.robot_path, "robot file (YAML DH table, see docs/robot-file.md)")
+      ->required();
+  if (with_q)
+    sub->add_option("--q", o.q,
+                    "one configuration, comma-separated (rad / length; expressions such as pi/2 "
+                    "allowed); without it, configurations are read from stdin, one per line");
+  sub->add_option("-f,--format", o.format, "output format: table (for people) or json (JSON Lines)")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            return s == "json" || s == "table"
+                       ? ""
+                       : "expected json or table, got '" + s.substr(0, 40) + "'";
+          },
+          "json|table"))
+      ->capture_default_str();
+  sub->add_flag("--deg", o.deg, "revolute joint values are given (and echoed) in degrees");
+  sub->add_option(
+         "--precision", o.precision,
+         "significant digits of printed numbers, 1..17 (default: JSON round-trip, tables 6)")
+      ->check(integer_in(1, 17, "an integer from 1 to 17", "1..17"));
+  sub->add_flag("--strict-limits", o.strict_limits,
+                "a configuration outside the robot's joint limits is an error (exit 4) instead "
+                "of a note");
+}
+
+Robot load(const CommonOptions& o) {
+  return load_robot(o.robot_path);
+}
+
+Eigen::VectorXd joint_unit(const Robot& robot, bool deg) {
+  Eigen::VectorXd unit = Eigen::VectorXd::Ones(robot.dof());
+  if (deg)
+    for (int i = 1; i <= robot.dof(); ++i)
+      if (robot.is_revolute(i)) unit(i - 1) = M_PI / 180.0;
+  return unit;
+}
+
+}  // namespace moro::cli

@@ -1,0 +1,48 @@
+// The options every subcommand takes (ROBOT, --q, --format, --deg, --precision, --strict-limits)
+// and the subcommand registry.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "moro/robot.hpp"
+
+namespace moro::cli {
+
+enum class Format { Table, Json };
+
+struct CommonOptions {
+  std::string robot_path;
+  std::string q;  // empty: read configurations from stdin
+  std::string format = "table";
+  bool deg = false;
+  int precision = 0;  // 0: JSON round-trip digits, table 6 significant digits
+  bool strict_limits = false;
+
+  Format fmt() const { return format == "json" ? Format::Json : Format::Table; }
+};
+
+// Adds ROBOT, --q, -f/--format, --deg, --precision, --strict-limits to a subcommand.
+void add_common_options(CLI::App* sub, CommonOptions& o, bool with_q = true);
+
+// CLI11 validator: an integer in lo..hi, message "expected `what`, got '...'".
+CLI::Validator integer_in(int lo, int hi, const std::string& what, const std::string& name);
+
+// A subcommand: its CLI11 node and what runs when it was chosen.
+struct Command {
+  CLI::App* app;
+  std::function<void()> run;
+};
+using Registry = std::vector<Command>;
+
+// Loads the robot file (throws RobotFileError).
+Robot load(const CommonOptions& o);
+
+// Radians (or length units) per unit of a user-given joint value or rate: pi/180 for revolute
+// joints with --deg, else 1 (n values). Multiply to get rad(/s); divide to echo in deg(/s).
+Eigen::VectorXd joint_unit(const Robot& robot, bool deg);
+
+}  // namespace moro::cli

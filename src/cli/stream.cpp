@@ -1,0 +1,182 @@
+#include "stream.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "configuration.hpp"
+#include "errors.hpp"
+#include "line_reader.hpp"
+#include "table.hpp"
+
+namespace moro::cli {
+
+std::string Input::where() const {
+  return line ? "stdin:" + std::to_string(line) : std::string("--q");
+}
+
+namespace {
+// Joint values (and rates) beyond this magnitude are refused, as the robot's lengths are:
+// keeps every result finite.
+constexpr double kMaxMagnitude = 1e100;
+
+bool is_comment_or_blank(const char*& b, const char* e) {
+  while (b < e && (*b == ' ' || *b == '\t' || *b == '\r')) ++b;
+  return b == e || *b == '#';
+}
+
+// Turns one parsed line into `in` (everything but the line number), or throws ConfigError.
+class Validator {
+ public:
+  Validator(const CommonOptions& o, const Robot& robot, const InputKeys& keys)
+      : o_(o), robot_(robot), keys_(keys), unit_(joint_unit(robot, o.deg)) {}
+
+  void operator()(const ParsedLine& p, Input& in) const {
+    const int n = robot_.dof();
+    const std::string at = in.where();
+    if (static_cast<int>(p.q.size()) != n)
+      throw ConfigError(at + ": expected " + std::to_string(n) + " joint values" +
+                        (in.line ? std::string() : " for " + o_.robot_path) + ", got " +
+                        std::to_string(p.q.size()));
+    for (int i = 0; i < n; ++i)
+      if (std::abs(p.q[static_cast<size_t>(i)]) > kMaxMagnitude)
+        throw ConfigError(at + ": expected joint values of magnitude <= 1e100, got q" +
+                          std::to_string(i + 1) + " = " + number_text(p.q[static_cast<size_t>(i)]));
+    in.given = Eigen::Map<const Eigen::VectorXd>(p.q.data(), n);
+    in.q = in.given.cwiseProduct(unit_);
+    rates(p.qd, keys_.qd_size, keys_.qd_option, "qd", "joint rates", at, in.qd);
+    rates(p.v, keys_.v_size, keys_.v_option, "v", "task velocity values", at, in.v);
+    limits(in, at);
+  }
+
+ private:
+  void rates(const std::optional<std::vector<double>>& given, int size, bool option,
+             const char* key, const char* what, const std::string& at,
+             std::optional<Eigen::VectorXd>& out) const {
+    out.reset();
+    if (size == 0) return;
+    if (!given) {
+      if (!option)
+        throw ConfigError(at + ": expected \"" + key + "\" in a JSON line {\"q\": [...], \"" + key +
+                          "\": [...]} or --" + key + ", got neither");
+      return;
+    }
+    if (static_cast<int>(given->size()) != size)
+      throw ConfigError(at + ": expected " + std::to_string(size) + " " + what + " in \"" + key +
+                        "\", got " + std::to_string(given->size()));
+    for (size_t i = 0; i < given->size(); ++i)
+      if (std::abs((*given)[i]) > kMaxMagnitude)
+        throw ConfigError(at + ": expected \"" + key + "\" values of magnitude <= 1e100, got " +
+                          number_text((*given)[i]) + " at position " + std::to_string(i + 1));
+    out = Eigen::Map<const Eigen::VectorXd>(given->data(), size);
+  }
+
+  // Outside: beyond a limit by more than 1e-12 * max(1, |limit|) (radians / length).
+  void limits(Input& in, const std::string& at) const {
+    in.outside_limits.clear();
+    for (int j = 1; j <= robot_.dof(); ++j) {
+      const auto& l = robot_.joint(j).limits;
+      if (!l) continue;
+      const double x = in.q(j - 1);
+      if (x >= l->lo - 1e-12 * std::max(1.0, std::abs(l->lo)) &&
+          x <= l->hi + 1e-12 * std::max(1.0, std::abs(l->hi)))
+        continue;
+      in.outside_limits.push_back(j);
+      if (o_.strict_limits) {
+        const double u = unit_(j - 1);
+        throw ConfigError(at + ": q" + std::to_string(j) + " = " + number_text(in.given(j - 1)) +
+                          " outside its limits [" + number_text(l->lo / u) + ", " +
+                          number_text(l->hi / u) + "]" + (u != 1.0 ? " (deg)" : "") +
+                          " (--strict-limits)");
+      }
+    }
+  }
+
+  const CommonOptions& o_;
+  const Robot& robot_;
+  InputKeys keys_;
+  Eigen::VectorXd unit_;
+};
+}  // namespace
+
+void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
+                    const std::function<void(const Input&)>& each) {
+  const Validator validate(o, robot, keys);
+  Grammar g;
+  g.qd = keys.qd_size > 0;
+  g.v = keys.v_size > 0;
+  ParsedLine parsed;
+  Input in;
+  auto run = [&]() {
+    try {
+      each(in);
+    } catch (...) {
+      out.rollback();
+      throw;
+    }
+    out.commit();
+  };
+  try {
+    if (!o.q.empty()) {
+      // CLI11 lets "--q --format=json" take the next option as the value.
+      if (o.q.rfind("--", 0) == 0)
+        throw UsageError("--q: expected joint values, got the option '" + o.q.substr(0, 40) + "'");
+      g.expressions = true;
+      g.qd = g.v = false;  // --q is one configuration; rates come from their options
+      const std::string err = parse_line(o.q.data(), o.q.data() + o.q.size(), g, parsed);
+      if (!err.empty()) throw ConfigError("--q: " + err);
+      in.line = 0;
+      validate(parsed, in);
+      run();
+      out.flush();
+      return;
+    }
+    if (isatty(STDIN_FILENO))
+      throw UsageError(
+          "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "
+          "(e.g. printf '0 0 0 0 0 0\\n' | moro-cli jacobian ROBOT)");
+    LineReader reader(STDIN_FILENO, [&out] { out.flush(); });
+    const char* b;
+    const char* e;
+    bool too_long;
+    long lineno = 0, count = 0;
+    while (reader.next(b, e, too_long)) {
+      ++lineno;
+      if (too_long)
+        throw ConfigError("stdin:" + std::to_string(lineno) +
+                          ": expected a configuration, got a line longer than " +
+                          std::to_string(kMaxLine) + " bytes");
+      if (is_comment_or_blank(b, e)) continue;
+      in.line = lineno;
+      const std::string err = parse_line(b, e, g, parsed);
+      if (!err.empty()) throw ConfigError(in.where() + ": " + err);
+      validate(parsed, in);
+      run();
+      ++count;
+    }
+    out.flush();
+    if (count == 0) std::fputs("moro-cli: note: no configurations read\n", stderr);
+  } catch (...) {
+    out.flush();  // the complete records before the bad one
+    throw;
+  }
+}
+
+std::string table_header(const Robot& robot, const CommonOptions& o, const Input& in) {
+  std::string h = "robot: " + (robot.name().empty() ? o.robot_path : robot.name()) + " (" +
+                  std::to_string(robot.dof()) +
+                  " joints)   q = " + format_configuration(in.given, o.precision) +
+                  (o.deg ? " (deg)" : "");
+  if (in.line) h += "   [stdin line " + std::to_string(in.line) + "]";
+  h += "\n";
+  if (!in.outside_limits.empty()) {
+    h += "note: ";
+    for (size_t i = 0; i < in.outside_limits.size(); ++i)
+      h += (i ? ", q" : "q") + std::to_string(in.outside_limits[i]);
+    h += in.outside_limits.size() == 1 ? " outside its limits\n" : " outside their limits\n";
+  }
+  return h;
+}
+
+}  // namespace moro::cli

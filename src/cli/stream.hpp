@@ -1,0 +1,104 @@
+// The stream driver of every per-configuration subcommand. A subcommand gives it a command
+// object with a Record type and two things, "compute this record" and "write it":
+//
+//   struct Cmd : StreamHooks {
+//     using Record = ...;                 // per-record results and the workspace to compute them
+//     Record make_record() const;         // one per worker, reused for every record
+//     void compute(const Input&, Record&) const;                           // no output
+//     void write_json(const Input&, const Record&, JsonWriter&) const;     // fields after "q"
+//     void write_table(const Input&, const Record&, std::string&) const;   // lines after the
+//     header
+//     // optional (StreamHooks has no-op defaults):
+//     InputKeys keys() const;             // per-record "qd"/"v" a JSON line may carry
+//     std::string table_preamble() const; // once per run, before the first table record
+//     void observe(const Input&, const Record&);  // in input order, after the record is written
+//     void finish();                      // after the last record (checks such as --fail-if-...)
+//   };
+//
+// run_stream(common, robot, cmd) does the rest, for --q or each stdin line, in order:
+//   read (LineReader) -> parse (configuration.hpp grammar) -> validate (count, finite, caps,
+//   --deg, joint limits) -> compute -> write: JSON {"q": ..., <write_json>, "outside_limits"}
+//   or a table header, limits note and <write_table> -> commit to the sink -> observe.
+// Features of the whole stream belong here, once: an output format (a writer per Record next to
+// write_json), --expect (compare each written record), --summary (observe/finish), --threads
+// (blocks of inputs computed into per-worker Records, written in order).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common_options.hpp"
+#include "json_writer.hpp"
+#include "moro/robot.hpp"
+#include "record_sink.hpp"
+
+namespace moro::cli {
+
+// One configuration of the stream and what came with it.
+struct Input {
+  Eigen::VectorXd given;                 // as given (degrees with --deg)
+  Eigen::VectorXd q;                     // radians / length units
+  std::optional<Eigen::VectorXd> qd, v;  // from a JSON line {"q":..., "qd"/"v": ...}, as given
+  long line = 0;                         // stdin line number, 0 for --q
+  std::vector<int> outside_limits;       // 1-based joints outside the robot's limits
+  // "stdin:LINE" or "--q", for messages.
+  std::string where() const;
+};
+
+// Per-record values a JSON line may carry instead of an option; size 0: not read.
+struct InputKeys {
+  int qd_size = 0;  // "qd" (n joint rates), velocity
+  int v_size = 0;   // "v" (m task values), velocity-ik
+  // The option gives a value for records without one; else such a record is an error.
+  bool qd_option = false;
+  bool v_option = false;
+};
+
+struct StreamHooks {
+  InputKeys keys() const { return {}; }
+  std::string table_preamble() const { return ""; }
+  template <class Record>
+  void observe(const Input&, const Record&) {}
+  void finish() {}
+};
+
+// Calls `each` for --q or every configuration on stdin, in order, committing what it appends to
+// `out` after each; a bad configuration flushes the records before it and throws ConfigError
+// naming its line. Writes "moro-cli: note: no configurations read" on stderr for none.
+void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
+                    const std::function<void(const Input&)>& each);
+
+// "robot: NAME (n joints)   q = [...]" with round-trip digits (or --precision), "(deg)" and the
+// stdin line; then "note: q2 outside its limits" where that applies.
+std::string table_header(const Robot& robot, const CommonOptions& o, const Input& in);
+
+template <class Cmd>
+void run_stream(const CommonOptions& o, const Robot& robot, Cmd& cmd) {
+  Output out;
+  JsonWriter w(out.buffer(), o.precision);
+  const bool json = o.fmt() == Format::Json;
+  typename Cmd::Record record = cmd.make_record();
+  bool first = true;
+  for_each_input(o, robot, cmd.keys(), out, [&](const Input& in) {
+    cmd.compute(in, record);
+    if (json) {
+      w.begin_object().key("q").vector(in.given);
+      cmd.write_json(in, record, w);
+      if (!in.outside_limits.empty()) w.key("outside_limits").integers(in.outside_limits);
+      w.end_object().end_line();
+    } else {
+      std::string& s = out.buffer();
+      if (first) s += cmd.table_preamble();
+      s += table_header(robot, o, in);
+      cmd.write_table(in, record, s);
+    }
+    first = false;
+    cmd.observe(in, record);
+  });
+  cmd.finish();
+}
+
+}  // namespace moro::cli
