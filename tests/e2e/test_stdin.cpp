@@ -98,16 +98,16 @@ TEST(Stdin, TableRecordsNameTheirLine) {
   EXPECT_NE(r.out.find("[stdin line 3]"), std::string::npos) << r.out;
 }
 
-// No configuration at all (empty input, or only blank lines) is an empty stream of results:
-// exit 0 and no output, as `grep`/`jq` do for empty input, so pipelines over possibly empty
-// files need no special case.
+// No configuration at all (empty input, or only blank and comment lines) is an empty stream of
+// results: exit 0 and no output, as `grep`/`jq` do for empty input, so pipelines over possibly
+// empty files need no special case; a note on stderr says that nothing was read.
 TEST(Stdin, EmptyInputIsAnEmptyResult) {
-  for (const char* input : {"", "\n\n  \n\t\n"}) {
+  for (const char* input : {"", "\n\n  \n\t\n", "# q1 q2\n  # nothing\n"}) {
     for (const std::string format : {"json", "table"}) {
       const auto r = run_cli({"jacobian", k2R, "--format=" + format}, input);
       EXPECT_EQ(r.exit_code, 0) << r.err;
       EXPECT_EQ(r.out, "");
-      EXPECT_EQ(r.err, "");
+      EXPECT_EQ(r.err, "moro-cli: note: no configurations read\n");
     }
   }
 }
