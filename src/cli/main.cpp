@@ -81,7 +81,8 @@ void check_arguments(const CLI::App& sub, int argc, char** argv) {
       for (const CLI::Option* o : sub.get_options()) {
         if (o->get_positional()) continue;
         const std::string known = o->get_name();
-        const size_t d = edit_distance(name, known);
+        // A prefix (--damp for --damping) is as near as a typo.
+        const size_t d = known.rfind(name, 0) == 0 ? 1 : edit_distance(name, known);
         if (d < best_d) best_d = d, best = known;
       }
       const bool close = !best.empty() && best_d <= std::max<size_t>(2, name.size() / 3);
