@@ -63,19 +63,25 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 // parses them: an unknown option (with the nearest known one), and a flag given a value
 // ("--deg=false" would read degrees as radians).
 void check_arguments(const CLI::App& sub, int argc, char** argv) {
+  auto find = [&sub](const std::string& name) -> const CLI::Option* {
+    for (const CLI::Option* o : sub.get_options())
+      if (!o->get_positional() && o->check_name(name)) return o;
+    return nullptr;
+  };
+  bool value_next = false;  // the argument is the value of the option before it ("--q -0.5")
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--") break;
-    if (arg.size() < 2 || arg[0] != '-' || arg == "-h" || arg == "--help") continue;
-    if (arg[1] != '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.'))
-      continue;  // a negative number, the value of the option before it
+    const bool is_value = value_next;
+    value_next = false;
+    if (is_value || arg.size() < 2 || arg[0] != '-' || arg == "-h" || arg == "--help") continue;
     const size_t eq = arg.find('=');
     const std::string name = arg.substr(0, eq);
-    const CLI::Option* opt = nullptr;
-    for (const CLI::Option* o : sub.get_options())
-      if (!o->get_positional() && o->check_name(name)) opt = o;
+    const CLI::Option* opt = find(name);
+    if (!opt && arg[1] != '-' && arg.size() > 2 && find(arg.substr(0, 2)) &&
+        find(arg.substr(0, 2))->get_expected_max() != 0)
+      continue;  // "-fjson": a short option with its value attached
     if (!opt) {
-      if (i > 2 && arg[1] != '-') continue;  // e.g. --q -0.5: CLI11 says what is wrong
       std::string best;
       size_t best_d = std::string::npos;
       for (const CLI::Option* o : sub.get_options()) {
@@ -89,9 +95,13 @@ void check_arguments(const CLI::App& sub, int argc, char** argv) {
       throw moro::cli::UsageError("unknown option '" + name + "'" +
                                   (close ? "; did you mean " + best + "?" : ""));
     }
-    if (opt->get_expected_max() == 0 && eq != std::string::npos)
-      throw moro::cli::UsageError(opt->get_name() + " is a flag and takes no value, got '" +
-                                  arg.substr(0, 60) + "'");
+    if (opt->get_expected_max() == 0) {
+      if (eq != std::string::npos)
+        throw moro::cli::UsageError(opt->get_name() + " is a flag and takes no value, got '" +
+                                    arg.substr(0, 60) + "'");
+    } else if (eq == std::string::npos) {
+      value_next = true;
+    }
   }
 }
 }  // namespace

@@ -2,6 +2,7 @@
 // "moro-cli: error:" line naming what and where, and nothing (or only complete records) on stdout.
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -118,6 +119,28 @@ TEST(BadInput, OptionsAreExit2NamingTheOption) {
       {{"jacobian", k2R, "--q"}, "", 2, {"--q"}},
       {{"jacobian", k2R, "--q=0,0", "--q=1,1"}, "", 2, {"--q"}},
       {{"jacobian", k2R, "--q", "--format=json"}, "", 2, {"--q", "--format=json"}},
+      // Option errors name the subcommand; misspellings get the nearest option.
+      {{"jacobian", k2R, "--q=0,0", "--fromat=json"}, "", 2, {"moro-cli jacobian: ", "--format?"}},
+      {{"rank", k2R, "--q=0,0", "--lost-direction"}, "", 2, {"did you mean --lost-directions?"}},
+      {{"fk", k2R, "--q=0,0", "-x"}, "", 2, {"moro-cli fk: ", "'-x'"}},
+      {{"fk", k2R, "--q=0,0", "-f", "xml"}, "", 2, {"--format", "'xml'"}},
+      // Flags take no value.
+      {{"fk", k2R, "--q=0,0", "--deg=false"}, "", 2, {"--deg is a flag", "'--deg=false'"}},
+      {{"fk", k2R, "--q=0,0", "--deg="}, "", 2, {"--deg is a flag"}},
+      {{"rank", k2R, "--q=0,0", "--strict-limits=no"}, "", 2, {"--strict-limits is a flag"}},
+      {{"singularities", k2R, "--q=0,0", "--fail-if-singular=0"}, "", 2, {"--fail-if-singular"}},
+      // Magnitudes that would overflow, with the option and the position.
+      {{"point-jacobian", k2R, "--q=0,0", "--link=1", "--point=1e101,0,0"},
+       "",
+       2,
+       {"--point", "1e+101", "position 1"}},
+      {{"velocity", k2R, "--q=0,0", "--qd=0,-1e300"}, "", 2, {"--qd", "-1e+300", "position 2"}},
+      {{"velocity-ik", k2R, "--q=0,1", "--v=0,0,0,0,0,1e200"}, "", 2, {"--v", "position 6"}},
+      {{"nullspace", k2R, "--q=0,1", "--project=1e200,0"}, "", 2, {"--project", "position 1"}},
+      {{"velocity-ik", k2R, "--q=0,1", "--v=0,0,0,0,0,1", "--qd-limits=1e200"},
+       "",
+       2,
+       {"--qd-limits", "1e+200"}},
   });
 }
 
@@ -161,6 +184,17 @@ TEST(BadInput, ConfigurationsOnStdinAreExit4NamingTheLine) {
       {{"jacobian", k2R}, "\n\n  \n1 2 3\n", 4, {"stdin:4:"}},
       {{"jacobian", k2R}, std::string("\x01\x02\x1b[31m 0\n"), 4, {"stdin:1:"}},
       {{"jacobian", k2R}, std::string("0 0\0\n", 5), 4, {"stdin:1:"}},
+      {{"jacobian", k2R}, "# header\n\n1 2 3\n", 4, {"stdin:3:", "got 3"}},
+      {{"jacobian", k2R}, "#\n0 0 # trailing\n", 4, {"stdin:2:", "'#'"}},
+      {{"velocity", k2R, "--qd=0,0"}, "{\"q\": [0, 0], \"qd\": [1e999, 0]}\n", 4, {"stdin:1:"}},
+      {{"velocity", k2R, "--qd=0,0"}, "{\"q\": [0, 0], \"qd\": \"fast\"}\n", 4, {"\"qd\""}},
+      {{"velocity", k2R, "--qd=0,0"}, "{\"q\": [0, 0], \"qd\": [1], \"qd\": [2]}\n", 4, {"one"}},
+      {{"velocity", k2R}, "0 0\n", 4, {"stdin:1:", "\"qd\"", "--qd"}},
+      {{"velocity-ik", k2R, "--task=vx,vy"}, "{\"q\": [0, 1], \"v\": [1, 2, 3]}\n", 4, {"got 3"}},
+      {{"fk", moro::test::robot("puma560.yaml"), "--strict-limits"},
+       "0 -1 0 0 0 0\n",
+       4,
+       {"stdin:1:", "q2 = -1", "outside its limits"}},
   });
 }
 
@@ -202,4 +236,57 @@ TEST(BadInput, ABadStdinLineKeepsTheCompleteRecordsBeforeIt) {
   EXPECT_EQ(error_problems(run_cli({"jacobian", k2R, "--format=json"}, many + "1 2 3\n"), 4,
                            {"stdin:3001:"}, before.out),
             "");
+}
+
+// Seeded streams of hostile and valid lines: the run ends at the first bad line with exit 4 and
+// one error line naming it, after exactly the records of the valid lines before it (comments and
+// blank lines count as lines but give no record); or exits 0 with every record.
+TEST(BadInput, SeededHostileStreamsStopAtTheFirstBadLine) {
+  struct Line {
+    std::string text;
+    int kind;  // 0 skipped, 1 a record, 2 bad
+  };
+  const std::vector<Line> pool = {
+      {"# q1 .. q6", 0},
+      {"", 0},
+      {"   # indented comment", 0},
+      {"0 0 0 0 0 0", 1},
+      {"0.1,0.2,0.3,0.4,0.5,0.6", 1},
+      {"{\"q\": [0, 0, 0, 0, 0, 0], \"qd\": [1, 0, 0, 0, 0, 0]}", 1},
+      {"[0, 1, 0, 0, 0, 0]", 1},
+      {"0 4 0 0 0 0", 2},  // q2 beyond 225 deg (--strict-limits)
+      {"{\"q\": [0, 0, 0, 0, 0, 0], \"qd\": [1]}", 2},
+      {"{\"q\": [0, 0, 0, 0, 0, 0], \"qd\": [0, 0, 0, 0, 0, 1e200]}", 2},
+      {"0 0 0 0 0 1e200", 2},
+      {"1 2", 2},
+      {"pi/2 0 0 0 0 0", 2},
+      {"{\"q\": [0, 0, 0, 0, 0, 0], \"qd\": [1, 0, 0, 0, 0, 0], \"qd\": [0]}", 2},
+  };
+  std::mt19937 rng(20261215);
+  const std::string puma = moro::test::robot("puma560.yaml");
+  for (int it = 0; it < 30; ++it) {
+    std::string input;
+    long records = 0, bad_line = 0;
+    const int count = std::uniform_int_distribution<int>(1, 8)(rng);
+    for (int i = 1; i <= count; ++i) {
+      const Line& l = pool[std::uniform_int_distribution<size_t>(0, pool.size() - 1)(rng)];
+      input += l.text + "\n";
+      if (bad_line) continue;
+      if (l.kind == 1) ++records;
+      if (l.kind == 2) bad_line = i;
+    }
+    SCOPED_TRACE(input);
+    const auto r =
+        run_cli({"velocity", puma, "--qd=0,1,0,0,0,0", "--format=json", "--strict-limits"}, input);
+    EXPECT_EQ(static_cast<long>(moro::test::lines(r.out).size()), records);
+    if (bad_line) {
+      EXPECT_EQ(r.exit_code, 4);
+      EXPECT_EQ(r.err.rfind("moro-cli: error: stdin:" + std::to_string(bad_line) + ": ", 0), 0u)
+          << r.err;
+      EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    } else {
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(r.err, records ? "" : "moro-cli: note: no configurations read\n");
+    }
+  }
 }
