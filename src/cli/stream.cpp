@@ -34,46 +34,47 @@ class Validator {
 
   void operator()(const ParsedLine& p, Input& in) const {
     const int n = robot_.dof();
-    const std::string at = in.where();
     if (static_cast<int>(p.q.size()) != n)
-      throw ConfigError(at + ": expected " + std::to_string(n) + " joint values" +
+      throw ConfigError(in.where() + ": expected " + std::to_string(n) + " joint values" +
                         (in.line ? std::string() : " for " + o_.robot_path) + ", got " +
                         std::to_string(p.q.size()));
     for (int i = 0; i < n; ++i)
       if (std::abs(p.q[static_cast<size_t>(i)]) > kMaxMagnitude)
-        throw ConfigError(at + ": expected joint values of magnitude <= 1e100, got q" +
+        throw ConfigError(in.where() + ": expected joint values of magnitude <= 1e100, got q" +
                           std::to_string(i + 1) + " = " + number_text(p.q[static_cast<size_t>(i)]));
     in.given = Eigen::Map<const Eigen::VectorXd>(p.q.data(), n);
     in.q = in.given.cwiseProduct(unit_);
-    rates(p.qd, keys_.qd_size, keys_.qd_option, "qd", "joint rates", at, in.qd);
-    rates(p.v, keys_.v_size, keys_.v_option, "v", "task velocity values", at, in.v);
-    limits(in, at);
+    rates(p.qd, keys_.qd_size, keys_.qd_option, "qd", "joint rates", in, in.qd);
+    rates(p.v, keys_.v_size, keys_.v_option, "v", "task velocity values", in, in.v);
+    limits(in);
   }
 
  private:
   void rates(const std::optional<std::vector<double>>& given, int size, bool option,
-             const char* key, const char* what, const std::string& at,
+             const char* key, const char* what, const Input& in,
              std::optional<Eigen::VectorXd>& out) const {
+    // Messages only: "stdin:LINE" is built when something is wrong, not per record.
+    auto at = [&in] { return in.where(); };
     out.reset();
     if (size == 0) return;
     if (!given) {
       if (!option)
-        throw ConfigError(at + ": expected \"" + key + "\" in a JSON line {\"q\": [...], \"" + key +
-                          "\": [...]} or --" + key + ", got neither");
+        throw ConfigError(at() + ": expected \"" + key + "\" in a JSON line {\"q\": [...], \"" +
+                          key + "\": [...]} or --" + key + ", got neither");
       return;
     }
     if (static_cast<int>(given->size()) != size)
-      throw ConfigError(at + ": expected " + std::to_string(size) + " " + what + " in \"" + key +
+      throw ConfigError(at() + ": expected " + std::to_string(size) + " " + what + " in \"" + key +
                         "\", got " + std::to_string(given->size()));
     for (size_t i = 0; i < given->size(); ++i)
       if (std::abs((*given)[i]) > kMaxMagnitude)
-        throw ConfigError(at + ": expected \"" + key + "\" values of magnitude <= 1e100, got " +
+        throw ConfigError(at() + ": expected \"" + key + "\" values of magnitude <= 1e100, got " +
                           number_text((*given)[i]) + " at position " + std::to_string(i + 1));
     out = Eigen::Map<const Eigen::VectorXd>(given->data(), size);
   }
 
   // Outside: beyond a limit by more than 1e-12 * max(1, |limit|) (radians / length).
-  void limits(Input& in, const std::string& at) const {
+  void limits(Input& in) const {
     in.outside_limits.clear();
     for (int j = 1; j <= robot_.dof(); ++j) {
       const auto& l = robot_.joint(j).limits;
@@ -85,10 +86,10 @@ class Validator {
       in.outside_limits.push_back(j);
       if (o_.strict_limits) {
         const double u = unit_(j - 1);
-        throw ConfigError(at + ": q" + std::to_string(j) + " = " + number_text(in.given(j - 1)) +
-                          " outside its limits [" + number_text(l->lo / u) + ", " +
-                          number_text(l->hi / u) + "]" + (u != 1.0 ? " (deg)" : "") +
-                          " (--strict-limits)");
+        throw ConfigError(in.where() + ": q" + std::to_string(j) + " = " +
+                          number_text(in.given(j - 1)) + " outside its limits [" +
+                          number_text(l->lo / u) + ", " + number_text(l->hi / u) + "]" +
+                          (u != 1.0 ? " (deg)" : "") + " (--strict-limits)");
       }
     }
   }
