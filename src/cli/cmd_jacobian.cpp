@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "jacobian_at.hpp"
 #include "json_writer.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
@@ -11,20 +12,14 @@ namespace moro::cli {
 
 namespace {
 struct JacobianCmd : StreamHooks {
-  struct Record {
-    Frames f;
-    Jacobian J;
-  };
+  using Record = JacobianAt;
   explicit JacobianCmd(Robot r) : robot(std::move(r)) {}
   Robot robot;
   int p = 0;
 
-  Record make_record() const { return {Frames(robot.dof()), Jacobian(6, robot.dof())}; }
+  Record make_record() const { return JacobianAt(robot); }
 
-  void compute(const Input& in, Record& r) const {
-    forward(robot, in.q, r.f);
-    jacobian(robot, r.f, r.J);
-  }
+  void compute(const Input& in, Record& r) const { r.compute(robot, Target::tool(), in.q); }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const { w.key("J").matrix(r.J); }
 

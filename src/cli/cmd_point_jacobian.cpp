@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "jacobian_at.hpp"
 #include "json_writer.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
@@ -18,8 +19,7 @@ struct PointOptions {
 
 struct PointJacobian : StreamHooks {
   struct Record {
-    Frames f;
-    Jacobian J;
+    JacobianAt at;
     Eigen::Vector3d position;
   };
   explicit PointJacobian(Robot r) : robot(std::move(r)) {}
@@ -28,19 +28,16 @@ struct PointJacobian : StreamHooks {
   bool com = false;
   int p = 0;
 
-  Record make_record() const {
-    return {Frames(robot.dof()), Jacobian(6, robot.dof()), Eigen::Vector3d::Zero()};
-  }
+  Record make_record() const { return {JacobianAt(robot), Eigen::Vector3d::Zero()}; }
 
   void compute(const Input& in, Record& r) const {
-    forward(robot, in.q, r.f);
-    jacobian(robot, r.f, t, r.J);
-    r.position = target_position(r.f, t);
+    r.at.compute(robot, t, in.q);
+    r.position = target_position(r.at.f, t);
   }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
     w.key("link").value(t.link).key("point").vector(t.point).key("position").vector(r.position);
-    w.key("J").matrix(r.J);
+    w.key("J").matrix(r.at.J);
   }
 
   void write_table(const Input&, const Record& r, std::string& s) const {
@@ -48,7 +45,7 @@ struct PointJacobian : StreamHooks {
     s += "link " + k + (com ? ", centre of mass " : ", point ") + format_vector(t.point, p) +
          " (in frame {" + k + "}), world position " + format_vector(r.position, p) + "\n" +
          "J (v of the point, w of link " + k + ", world axes):\n" +
-         format_matrix(r.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
+         format_matrix(r.at.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
   }
 };
 }  // namespace

@@ -131,7 +131,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", MORO_VERSION);
   app.require_subcommand(1, 1);
   app.footer(
-      "Run 'moro-cli COMMAND --help' for a command's options and examples.\n"
+      "Run 'moro-cli COMMAND --help' for a command's options and examples. On stdin, lines\n"
+      "starting with # are comments; configurations outside the joint limits are noted\n"
+      "(outside_limits), or refused with --strict-limits.\n"
       "Exit status: 0 ok, 1 a requested check failed, 2 usage error, 3 invalid robot file,\n"
       "4 invalid configuration, 5 I/O or internal error.");
   Registry registry;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common_options.hpp"
+#include "jacobian_at.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
@@ -56,21 +57,6 @@ const char* tolerance_source(bool given);
 constexpr const char* kRankMaxMethod = "sampled";
 // "rank_max: <how it was estimated>\n\n", the table preamble of rank and nullspace.
 std::string rank_max_preamble(const RankMax& rm);
-
-// The task Jacobian at q: the workspace of a record (frames, J, the --task rows of J), computed
-// the same way by every task-Jacobian command. A Jacobian frame option would apply here.
-struct TaskJacobian {
-  Frames f;
-  Jacobian J;
-  Eigen::MatrixXd Jt;
-  TaskJacobian(const Robot& robot, const Task& task)
-      : f(robot.dof()), J(6, robot.dof()), Jt(task.size(), robot.dof()) {}
-  void compute(const Robot& robot, const Target& t, const Task& task, const Eigen::VectorXd& q) {
-    forward(robot, q, f);
-    jacobian(robot, f, t, J);
-    task_jacobian(J, task, Jt);
-  }
-};
 
 // A number for a table that keeps tiny values (tolerances, residuals) instead of showing 0:
 // `precision` significant digits (default 6).
