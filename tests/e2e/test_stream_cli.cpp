@@ -96,7 +96,9 @@ TEST(StreamCli, VelocityTakesPerRecordJointRates) {
   // Without --qd every line must carry its own.
   const auto none =
       run_cli({"velocity", k2R, "--format=json"}, "{\"q\": [0, 0], \"qd\": [0, 1]}\n0 0\n");
-  EXPECT_EQ(error_problems(none, 4, {"stdin:2:", "\"qd\"", "--qd"}, lines(none.out)[0] + "\n"), "");
+  EXPECT_EQ(error_problems(none, 4, {"stdin:2:", "\"qd\"", "--qd"},
+                           none.out.substr(0, none.out.find('\n') + 1)),
+            "");
   EXPECT_EQ(error_problems(run_cli({"velocity", k2R, "--q=0,0"}), 2, {"--qd"}), "");
   EXPECT_EQ(error_problems(run_cli({"velocity", k2R}, "{\"q\": [0, 0], \"qd\": [1]}\n"), 4,
                            {"stdin:1:", "expected 2 joint rates", "got 1"}),
