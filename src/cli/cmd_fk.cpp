@@ -22,8 +22,8 @@ struct Fk : StreamHooks {
   };
   explicit Fk(Robot r) : robot(std::move(r)) {}
   Robot robot;
-  bool all;
-  int p;
+  bool all = false;
+  int p = 0;
 
   Record make_record() const { return {Frames(robot.dof())}; }
 

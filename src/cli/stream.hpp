@@ -19,9 +19,17 @@
 //   read (LineReader) -> parse (configuration.hpp grammar) -> validate (count, finite, caps,
 //   --deg, joint limits) -> compute -> write: JSON {"q": ..., <write_json>, "outside_limits"}
 //   or a table header, limits note and <write_table> -> commit to the sink -> observe.
-// Features of the whole stream belong here, once: an output format (a writer per Record next to
-// write_json), --expect (compare each written record), --summary (observe/finish), --threads
-// (blocks of inputs computed into per-worker Records, written in order).
+// Features of the whole stream plug in at one place each:
+//   --format=csv  Format + one more branch in run_stream's write step (a write_csv per Record,
+//                 or a generic flattening of the JSON fields);
+//   --expect=FILE run_stream, after a record is written: compare the text since the last commit
+//                 with the golden line (the driver owns the JsonWriter and the sink);
+//   --summary     run_stream: a tally next to cmd.observe, printed before cmd.finish();
+//   --threads     run_stream/for_each_input: blocks of lines parsed and computed into one Record
+//                 per worker (compute is const; Records own their workspace), then written,
+//                 committed and observed in input order;
+//   --frame       not a stream feature: JacobianAt::compute (jacobian_at.hpp), used by every
+//                 Jacobian command, plus its option in the target option group.
 #pragma once
 
 #include <Eigen/Core>
