@@ -1,9 +1,13 @@
 // moro-cli: parses the command line, runs the chosen subcommand, and maps every error kind to
 // its documented exit code, here and only here.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "errors.hpp"
@@ -38,6 +42,70 @@ std::string subcommand_problem(int argc, char** argv, const moro::cli::Registry&
 }
 }  // namespace
 
+namespace {
+// Levenshtein distance, for "did you mean" hints on misspelt options.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// What CLI11 would accept or misread among the subcommand's arguments, checked before it
+// parses them: an unknown option (with the nearest known one), and a flag given a value
+// ("--deg=false" would read degrees as radians).
+void check_arguments(const CLI::App& sub, int argc, char** argv) {
+  auto find = [&sub](const std::string& name) -> const CLI::Option* {
+    for (const CLI::Option* o : sub.get_options())
+      if (!o->get_positional() && o->check_name(name)) return o;
+    return nullptr;
+  };
+  bool value_next = false;  // the argument is the value of the option before it ("--q -0.5")
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    const bool is_value = value_next;
+    value_next = false;
+    if (is_value || arg.size() < 2 || arg[0] != '-' || arg == "-h" || arg == "--help") continue;
+    const size_t eq = arg.find('=');
+    const std::string name = arg.substr(0, eq);
+    const CLI::Option* opt = find(name);
+    if (!opt && arg[1] != '-' && arg.size() > 2 && find(arg.substr(0, 2)) &&
+        find(arg.substr(0, 2))->get_expected_max() != 0)
+      continue;  // "-fjson": a short option with its value attached
+    if (!opt) {
+      std::string best;
+      size_t best_d = std::string::npos;
+      for (const CLI::Option* o : sub.get_options()) {
+        if (o->get_positional()) continue;
+        const std::string known = o->get_name();
+        // A prefix (--damp for --damping) is as near as a typo.
+        const size_t d = known.rfind(name, 0) == 0 ? 1 : edit_distance(name, known);
+        if (d < best_d) best_d = d, best = known;
+      }
+      const bool close = !best.empty() && best_d <= std::max<size_t>(2, name.size() / 3);
+      throw moro::cli::UsageError("unknown option '" + name + "'" +
+                                  (close ? "; did you mean " + best + "?" : ""));
+    }
+    if (opt->get_expected_max() == 0) {
+      if (eq != std::string::npos)
+        throw moro::cli::UsageError(opt->get_name() + " is a flag and takes no value, got '" +
+                                    arg.substr(0, 60) + "'");
+    } else if (eq == std::string::npos) {
+      value_next = true;
+    }
+  }
+}
+}  // namespace
+
 // CLI11 takes "--tol= --format=json" as --tol with the value "--format=json", and "--q=" as an
 // empty value; neither is what the user meant, for any option.
 void check_option_values(const CLI::App& sub) {
@@ -63,7 +131,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", MORO_VERSION);
   app.require_subcommand(1, 1);
   app.footer(
-      "Run 'moro-cli COMMAND --help' for a command's options and examples.\n"
+      "Run 'moro-cli COMMAND --help' for a command's options and examples. On stdin, lines\n"
+      "starting with # are comments; configurations outside the joint limits are noted\n"
+      "(outside_limits), or refused with --strict-limits.\n"
       "Exit status: 0 ok, 1 a requested check failed, 2 usage error, 3 invalid robot file,\n"
       "4 invalid configuration, 5 I/O or internal error.");
   Registry registry;
@@ -76,17 +146,24 @@ int main(int argc, char** argv) {
   add_velocity_ik(app, registry);
   add_singularities(app, registry);
 
+  // Usage errors name the subcommand: "moro-cli rank: --tol: ...".
+  const Command* chosen = nullptr;
+  if (argc >= 2)
+    for (const Command& c : registry)
+      if (c.app->check_name(argv[1])) chosen = &c;
+  const std::string who = chosen ? "moro-cli " + chosen->app->get_name() + ": " : "";
+  const std::string hint = chosen ? " (see 'moro-cli " + chosen->app->get_name() + " --help')"
+                                  : " (see 'moro-cli --help')";
   try {
+    if (chosen) check_arguments(*chosen->app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     const std::string problem = subcommand_problem(argc, argv, registry);
     if (!problem.empty()) return fail(2, problem + " (see 'moro-cli --help')");
-    std::string hint;
-    for (const Command& c : registry)
-      if (c.app->parsed()) hint = " (see 'moro-cli " + c.app->get_name() + " --help')";
-    if (hint.empty()) hint = " (see 'moro-cli --help')";
-    return fail(2, e.what() + hint);
+    return fail(2, who + e.what() + hint);
+  } catch (const UsageError& e) {
+    return fail(2, who + e.what() + hint);
   }
   try {
     for (const Command& c : registry)
@@ -99,11 +176,13 @@ int main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     return fail(4, e.what());
   } catch (const UsageError& e) {
-    return fail(2, e.what());
+    return fail(2, who + e.what());
   } catch (const CheckFailed& e) {
     return fail(1, e.what());
   } catch (const std::invalid_argument& e) {
-    return fail(2, e.what());
+    // The library's own checks: every user-caused path is a UsageError, ConfigError or
+    // RobotFileError before it gets there, so this is a bug.
+    return fail(5, "internal error: " + std::string(e.what()));
   } catch (const std::bad_alloc&) {
     return fail(5, "out of memory");
   } catch (const std::exception& e) {
