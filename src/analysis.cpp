@@ -137,10 +137,9 @@ Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng) {
 
 std::string RankMax::method() const {
   std::ostringstream os;
-  os << "sampled: largest rank at " << evaluated << " seeded random configuration"
-     << (evaluated == 1 ? "" : "s") << " within the joint limits (seed " << seed << ", at most "
-     << samples << "), sigma counted above " << relative_tolerance
-     << " * the task's scale S (docs/analysis.md)";
+  os << "sampled: the largest rank at " << samples << " seeded random configuration"
+     << (samples == 1 ? "" : "s") << " within the joint limits (seed " << seed
+     << "), sigma counted above " << relative_tolerance << " * S";
   return os.str();
 }
 

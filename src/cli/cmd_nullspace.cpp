@@ -7,6 +7,7 @@
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
+#include "moro/task_analysis.hpp"
 #include "table.hpp"
 #include "task_options.hpp"
 
@@ -23,7 +24,7 @@ struct NullSetup {
   Target t;
   Task task;
   std::optional<double> tol;
-  RankMax rm;
+  TaskAnalysis analysis;              // the prototype every record copies
   std::optional<Eigen::VectorXd> qd;  // --project, as given
   // With --deg, QD and its projection are in deg/s for revolute joints; the projector works in
   // rad/s, so that mixed revolute/prismatic arms keep the metric of J.
@@ -40,40 +41,37 @@ NullSetup setup_nullspace(const NullOptions& o) {
   std::optional<Eigen::VectorXd> qd;
   if (!o.project.empty())
     qd = parse_vector_option(o.project, "--project", robot.dof(), "joint rates");
-  const RankMax rm = estimate_rank_max(robot, task, t);
+  TaskAnalysis analysis(robot, task, t, TolerancePolicy{tol});
   Eigen::VectorXd unit = joint_unit(robot, o.common.deg);
-  return {std::move(robot), t, task, tol, rm, qd, unit, task.names(), o.common.precision};
+  return {std::move(robot), t,    task, tol, std::move(analysis), qd, unit, task.names(),
+          o.common.precision};
 }
 
 struct Nullspace : StreamHooks {
   struct Record {
-    TaskJacobian tj;
-    RankAnalyser analyser;
-    const RankInfo* info = nullptr;
+    TaskAnalysis a;
+    RankInfo info;
     NullSpace ns;
     Eigen::VectorXd projection;
   };
   NullSetup s;
 
-  std::string table_preamble() const { return rank_max_preamble(s.rm); }
+  std::string table_preamble() const { return analysis_preamble(s.analysis); }
 
-  Record make_record() const {
-    return {TaskJacobian(s.robot, s.task), RankAnalyser(s.task.size(), s.robot.dof()), nullptr,
-            NullSpace(), Eigen::VectorXd()};
-  }
+  Record make_record() const { return {s.analysis, RankInfo(), NullSpace(), Eigen::VectorXd()}; }
 
   // The analysis of one configuration: rank, null-space basis, and the projection of --project.
   void compute(const Input& in, Record& r) const {
-    r.tj.compute(s.robot, s.t, s.task, in.q);
-    r.info = &r.analyser.analyse(r.tj.Jt, s.tol, s.rm.rank_max);
-    r.ns = null_space(r.tj.Jt, r.info->rank);
+    r.a.compute(in.q, TaskAnalysis::Needs::Vectors);
+    r.info = r.a.info();
+    r.ns = r.a.null_space();
     if (s.qd)
       r.projection =
           project_onto_null_space(r.ns, s.qd->cwiseProduct(s.rate_unit)).cwiseQuotient(s.rate_unit);
   }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
-    const RankInfo& info = *r.info;
+    const RankInfo& info = r.info;
     w.key("task").strings(s.names);
     if (!s.t.is_tool) write_target(w, s.t);
     w.key("rank").value(info.rank).key("rank_max").value(info.rank_max);
@@ -87,7 +85,7 @@ struct Nullspace : StreamHooks {
 
   void write_table(const Input&, const Record& r, std::string& out) const {
     const int n = s.robot.dof(), p = s.p, dim = static_cast<int>(r.ns.basis.cols());
-    out += rank_table(s.task, s.t, *r.info, p);
+    out += rank_table(s.task, s.t, r.info, r.a, p);
     out += "null space: dimension " + std::to_string(dim) +
            " = n - rank, residual ||J N|| = " + small_number(r.ns.residual, p) + "\n";
     if (dim > 0) {

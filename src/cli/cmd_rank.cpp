@@ -7,6 +7,7 @@
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
+#include "moro/task_analysis.hpp"
 #include "table.hpp"
 #include "task_options.hpp"
 
@@ -30,7 +31,8 @@ std::string yes_no(bool b) {
 
 // Table lines shared with nullspace: task, singular values, tolerance, rank and rank_max (how
 // rank_max was estimated is in the preamble, once per run).
-std::string rank_table(const Task& task, const Target& t, const RankInfo& info, int p) {
+std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
+                       const TaskAnalysis& a, int p) {
   std::string s = "task: ";
   const auto names = task.names();
   for (size_t i = 0; i < names.size(); ++i) s += (i ? "," : "") + names[i];
@@ -38,8 +40,7 @@ std::string rank_table(const Task& task, const Target& t, const RankInfo& info, 
   s += "singular values (descending):\n" +
        format_matrix(info.singular_values.transpose(), {},
                      labels("sigma", info.singular_values.size()), p);
-  s += "tolerance: " + small_number(info.tolerance, p) + " (" +
-       (info.tolerance_given ? "given by --tol" : "default max(m,n)*eps*sigma_max") + ")\n";
+  s += "tolerance: " + small_number(info.tolerance, p) + " " + tolerance_note(a) + "\n";
   s += "rank: " + std::to_string(info.rank) + "   rank_max: " + std::to_string(info.rank_max) +
        " (" + kRankMaxMethod + ", see the first line)\n";
   return s;
@@ -52,7 +53,7 @@ struct RankSetup {
   Target t;
   Task task;
   std::optional<double> tol;
-  RankMax rm;
+  TaskAnalysis analysis;  // the prototype every record copies (rank_max and scale sampled once)
   std::vector<std::string> names;
   int p = 0;
   std::string task_fields;  // the JSON fields every record has in common, written once
@@ -63,43 +64,41 @@ RankSetup setup_rank(const RankOptions& o) {
   const Target t = resolve_target(robot, o.target, false);
   const Task task = resolve_task(o.task);
   const std::optional<double> tol = resolve_tolerance(o.task.tol, "--tol");
-  const RankMax rm = estimate_rank_max(robot, task, t);
-  RankSetup s{std::move(robot), t, task, tol, rm, task.names(), o.common.precision, ""};
+  TaskAnalysis analysis(robot, task, t, TolerancePolicy{tol});
+  RankSetup s{std::move(robot), t, task, tol, std::move(analysis), task.names(),
+              o.common.precision, ""};
   s.task_fields = constant_fields([&](JsonWriter& c) {
     c.key("task").strings(s.names);
     if (!t.is_tool) write_target(c, t);
-    c.key("rank_max").value(rm.rank_max);
+    c.key("rank_max").value(s.analysis.rank_max());
   });
   return s;
 }
 
 struct RankCmd : StreamHooks {
   struct Record {
-    TaskJacobian tj;
-    RankAnalyser analyser;
-    const RankInfo* info = nullptr;
+    TaskAnalysis a;
+    RankInfo info;
     Eigen::MatrixXd lost;
   };
   RankSetup s;
   bool directions_json = false;
   bool json = false;
 
-  std::string table_preamble() const { return rank_max_preamble(s.rm); }
+  std::string table_preamble() const { return analysis_preamble(s.analysis); }
 
-  Record make_record() const {
-    return {TaskJacobian(s.robot, s.task), RankAnalyser(s.task.size(), s.robot.dof()), nullptr,
-            Eigen::MatrixXd()};
-  }
+  Record make_record() const { return {s.analysis, RankInfo(), Eigen::MatrixXd()}; }
 
-  // The analysis of one configuration: the rank of its task Jacobian and the lost directions.
+  // The analysis of one configuration: one SVD (values only unless lost directions are shown).
   void compute(const Input& in, Record& r) const {
-    r.tj.compute(s.robot, s.t, s.task, in.q);
-    r.info = &r.analyser.analyse(r.tj.Jt, s.tol, s.rm.rank_max);
-    if (!json || directions_json) r.lost = lost_directions(r.tj.Jt, r.info->rank);
+    const bool lost = !json || directions_json;
+    r.a.compute(in.q, lost ? TaskAnalysis::Needs::Vectors : TaskAnalysis::Needs::Values);
+    r.info = r.a.info();
+    if (lost) r.lost = r.a.lost_directions();
   }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
-    const RankInfo& info = *r.info;
+    const RankInfo& info = r.info;
     append_fields(w, s.task_fields);
     w.key("rank").value(info.rank);
     w.key("singular").value(info.singular).key("full_rank").value(info.full_rank);
@@ -111,23 +110,31 @@ struct RankCmd : StreamHooks {
     else
       w.null();
     w.key("manipulability").value(info.manipulability);
+    w.key("sigma_min");
+    if (const auto sm = r.a.sigma_min())
+      w.value(*sm);
+    else
+      w.null();
     w.key("tolerance_source").value(tolerance_source(s.tol.has_value()));
     w.key("rank_max_method").value(kRankMaxMethod);
     if (directions_json) w.key("lost_directions").columns(r.lost);
   }
 
   void write_table(const Input&, const Record& r, std::string& out) const {
-    const RankInfo& info = *r.info;
+    const RankInfo& info = r.info;
     const int p = s.p;
-    out += rank_table(s.task, s.t, info, p);
+    out += rank_table(s.task, s.t, info, r.a, p);
     out += "singular: " + yes_no(info.singular) + " (rank " + (info.singular ? "<" : "=") +
            " rank_max)   full rank: " + yes_no(info.full_rank) + " (rank " +
            (info.full_rank ? "=" : "<") +
            " min(m,n) = " + std::to_string(std::min(s.task.size(), s.robot.dof())) + ")\n";
+    const auto sm = r.a.sigma_min();
     out += "condition: " + (info.condition ? table_number(*info.condition, p) : "inf") +
-           "   manipulability: " + table_number(info.manipulability, p) + "\n";
+           "   manipulability: " + table_number(info.manipulability, p) + "   sigma_min: " +
+           (sm ? small_number(*sm, p) : std::string("none")) + "\n";
     if (r.lost.cols() > 0)
-      out += "lost directions (task-space unit vectors the arm cannot move in here):\n" +
+      out += "lost directions (task-space unit vectors the arm cannot move in here, but can "
+             "elsewhere):\n" +
              format_matrix(r.lost, s.names, labels("u", r.lost.cols(), info.rank + 1), p);
     out += "\n";
   }
@@ -141,8 +148,8 @@ void add_rank(CLI::App& app, Registry& registry) {
   add_analysis_options(sub, *o);
   add_tol_option(sub, o->task);
   sub->add_flag("--lost-directions", o->directions,
-                "JSON: add lost_directions, the m - rank task-space unit vectors the arm cannot "
-                "move in at q (tables always show them)");
+                "JSON: add lost_directions, the rank_max - rank task-space unit vectors the arm "
+                "cannot move in at q but can elsewhere (tables always show them)");
   sub->footer(
       "The task Jacobian is the --task rows of the Jacobian of the tool origin, or of the point\n"
       "--link=K --point=X,Y,Z / --com=K. rank counts singular values above the tolerance;\n"

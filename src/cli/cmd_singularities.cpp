@@ -73,6 +73,7 @@ SingularityOptions singularity_options(const Robot& robot, const SingularityCliO
 struct CheckSetup {
   Robot robot;
   SingularityOptions so;
+  TaskAnalysis analysis;  // the prototype every record copies
   int rank_max = 0;
   std::vector<std::string> rows;
   std::string task_text;  // --task as given
@@ -82,24 +83,27 @@ struct CheckSetup {
 CheckSetup setup_check(const SingularityCliOptions& o) {
   Robot robot = load(o.common);
   const SingularityOptions so = singularity_options(robot, o);
-  const int rank_max = estimate_rank_max(robot, so.task, so.target).rank_max;
-  return {std::move(robot), so, rank_max, so.task.names(), o.task.task, o.common.precision};
+  TaskAnalysis analysis(robot, so.task, so.target, TolerancePolicy{so.tol, so.relative_tolerance});
+  const int rank_max = analysis.rank_max();
+  return {std::move(robot),  so,         std::move(analysis), rank_max, so.task.names(),
+          o.task.task,       o.common.precision};
 }
 
 struct Check : StreamHooks {
   struct Record {
+    TaskAnalysis a;
     SingularityCheck r;
   };
   CheckSetup s;
   bool fail_if_singular = false;
   long singular = 0, total = 0;
 
-  Record make_record() const { return {}; }
+  std::string table_preamble() const { return analysis_preamble(s.analysis); }
 
-  // The check of one configuration.
-  void compute(const Input& in, Record& rec) const {
-    rec.r = check_singularity(s.robot, in.q, s.so, s.rank_max);
-  }
+  Record make_record() const { return {s.analysis, {}}; }
+
+  // The check of one configuration: one SVD, read for rank, lost directions and null motions.
+  void compute(const Input& in, Record& rec) const { rec.r = check_singularity(rec.a, in.q); }
 
   void write_json(const Input&, const Record& rec, JsonWriter& w) const {
     const SingularityCheck& r = rec.r;
@@ -341,7 +345,7 @@ void add_singularities(CLI::App& app, Registry& registry) {
       "check configurations for singularity, or --search the arm's singular families");
   add_analysis_options(sub, *o);
   sub->add_option("--tol", o->task.tol,
-                  "absolute tolerance: sigma <= TOL counts as zero (default 1e-10 * sigma_max)");
+                  "absolute tolerance: sigma <= TOL counts as zero (default 1e-10 * S, the task's scale; as in rank)");
   sub->add_flag("--search", o->search,
                 "search the joint space (within the limits) for singular families");
   sub->add_option("--samples", o->samples, "--search: number of seeded starts")

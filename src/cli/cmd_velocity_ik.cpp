@@ -85,7 +85,7 @@ struct IkSetup {
   Task task;
   std::optional<Eigen::VectorXd> v;  // --v
   VelocityIkOptions opt;
-  RankMax rm;
+  std::optional<TaskAnalysis> analysis;  // the prototype every record copies (rank decisions)
   Eigen::VectorXd scale;  // joint rates out: rad/s, or deg/s for revolute joints with --deg
   std::vector<std::string> names;
   const char* method = "";
@@ -111,8 +111,8 @@ IkSetup setup_velocity_ik(const IkOptions& o) {
       throw UsageError("--damping: expected a finite lambda > 0, got '" + o.damping + "'");
   }
   if (!o.limits.empty()) opt.limits = parse_rate_limits(o.limits, n);
-  s.rm = estimate_rank_max(s.robot, s.task, s.t);
-  opt.rank_max = s.rm.rank_max;
+  s.analysis.emplace(s.robot, s.task, s.t, TolerancePolicy{opt.sv_tol});
+  opt.rank_max = s.analysis->rank_max();
   s.names = s.task.names();
   s.scale = joint_unit(s.robot, o.common.deg).cwiseInverse();
   if (o.common.deg && opt.limits) {
@@ -125,11 +125,12 @@ IkSetup setup_velocity_ik(const IkOptions& o) {
 
 struct VelocityIkCmd : StreamHooks {
   struct Record {
-    TaskJacobian tj;
+    TaskAnalysis a;
     const Eigen::VectorXd* v = nullptr;  // the record's "v", else --v
     VelocityIk ik;
     Eigen::VectorXd qd;  // in the output unit
-    RankInfo info;       // of the task Jacobian: condition, sigma_min
+    RankInfo info;       // of the task Jacobian: condition
+    std::optional<double> sigma_min;
   };
   IkSetup s;
   bool fail_if_unreachable = false;
@@ -142,22 +143,23 @@ struct VelocityIkCmd : StreamHooks {
     return k;
   }
 
-  Record make_record() const { return {TaskJacobian(s.robot, s.task), nullptr, {}, {}, {}}; }
+  Record make_record() const { return {*s.analysis, nullptr, {}, {}, {}, {}}; }
 
-  // The solve at one configuration, and the conditioning of its task Jacobian.
+  // The rank decision of the task analysis (the same as `rank`'s), then the solve with it, and
+  // the conditioning of the task Jacobian.
   void compute(const Input& in, Record& r) const {
-    r.tj.compute(s.robot, s.t, s.task, in.q);
+    r.a.compute(in.q, TaskAnalysis::Needs::Values);
     r.v = in.v ? &*in.v : &*s.v;
-    r.ik = velocity_ik(r.tj.Jt, *r.v, s.opt);
+    VelocityIkOptions opt = s.opt;
+    opt.rank = r.a.rank();
+    r.ik = velocity_ik(r.a.Jt(), *r.v, opt);
+    r.ik.tolerance = r.a.tolerance();
     r.qd = r.ik.qd.cwiseProduct(s.scale);
-    r.info = analyse_rank(r.tj.Jt, s.opt.sv_tol, s.rm.rank_max);
+    r.info = r.a.info();
+    r.sigma_min = r.a.sigma_min();
   }
 
-  // sigma_min: the singular value at index rank_max - 1 (none when rank_max = 0).
-  std::optional<double> sigma_min(const Record& r) const {
-    if (s.rm.rank_max <= 0 || s.rm.rank_max > r.info.singular_values.size()) return std::nullopt;
-    return r.info.singular_values(s.rm.rank_max - 1);
-  }
+  int rank_max() const { return s.analysis->rank_max(); }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
     const VelocityIk& ik = r.ik;
@@ -166,13 +168,12 @@ struct VelocityIkCmd : StreamHooks {
     w.key("v").vector(*r.v).key("qd").vector(r.qd).key("achieved").vector(ik.achieved);
     w.key("residual").value(ik.residual).key("within_tol").value(ik.within_tol);
     w.key("residual_tolerance").value(s.opt.residual_tol);
-    w.key("rank").value(ik.rank).key("rank_max").value(s.rm.rank_max);
-    w.key("singular").value(ik.rank < s.rm.rank_max);
+    w.key("rank").value(ik.rank).key("rank_max").value(rank_max());
+    w.key("singular").value(ik.rank < rank_max());
     w.key("condition");
     r.info.condition ? w.value(*r.info.condition) : w.null();
     w.key("sigma_min");
-    const std::optional<double> smin = sigma_min(r);
-    smin ? w.value(*smin) : w.null();
+    r.sigma_min ? w.value(*r.sigma_min) : w.null();
     w.key("method").value(s.method);
     if (s.opt.damping) w.key("damping").value(*s.opt.damping);
     w.key("sv_tolerance").value(ik.tolerance).key("clipped").integers(ik.clipped);
@@ -192,11 +193,11 @@ struct VelocityIkCmd : StreamHooks {
            format_matrix(r.qd, joint_labels(n), {}, p);
     out += "residual ||J qd - v||: " + small_number(ik.residual, p) +
            (ik.within_tol ? " (within " : " (NOT within ") + small_number(s.opt.residual_tol, p) +
-           ")   rank " + std::to_string(ik.rank) + " of rank_max " + std::to_string(s.rm.rank_max) +
+           ")   rank " + std::to_string(ik.rank) + " of rank_max " + std::to_string(rank_max()) +
            "   clipped: " + joint_list(ik.clipped) + "\n";
-    const std::optional<double> smin = sigma_min(r);
+    const std::optional<double> smin = r.sigma_min;
     out += "condition: " + (r.info.condition ? table_number(*r.info.condition, p) : "inf") +
-           "   sigma_min (sigma_" + std::to_string(s.rm.rank_max) +
+           "   sigma_min (sigma_" + std::to_string(rank_max()) +
            "): " + (smin ? small_number(*smin, p) : std::string("none")) + "\n\n";
   }
 
@@ -232,7 +233,7 @@ void add_velocity_ik(CLI::App& app, Registry& registry) {
       ->capture_default_str();
   sub->add_option("--sv-tol", o->task.tol,
                   "singular values above this count towards the rank used by the pseudo-inverse "
-                  "(default max(m,n)*eps*sigma_max, as in `rank`)");
+                  "(default 1e-10 * S, as in `rank`)");
   sub->add_flag("--fail-if-unreachable", o->fail_if_unreachable,
                 "exit 1 if any configuration's residual exceeds --tol (records still written)");
   sub->footer(

@@ -1,5 +1,7 @@
 #include "common_options.hpp"
 
+#include <cstdio>
+
 #include <charconv>
 #include <cmath>
 
@@ -46,7 +48,11 @@ void add_common_options(CLI::App* sub, CommonOptions& o, bool with_q) {
 }
 
 Robot load(const CommonOptions& o) {
-  return load_robot(o.robot_path);
+  // Warnings (e.g. alpha = 90 in a radian file) go to stderr before any record, one line each.
+  std::vector<std::string> warnings;
+  Robot robot = load_robot(o.robot_path, &warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "moro-cli: %s\n", w.c_str());
+  return robot;
 }
 
 Eigen::VectorXd joint_unit(const Robot& robot, bool deg) {

@@ -79,7 +79,10 @@ std::string parse_fields(const char* p, const char* end, const Grammar& g, std::
       const char* last = comma;
       while (last > start && is_blank(last[-1])) --last;
       try {
-        v = evaluate_expression(std::string(start, last));
+        const size_t i = out.size();
+        const bool deg = g.degree_fields && i < g.degree_fields->size() && (*g.degree_fields)[i];
+        v = evaluate_expression(std::string(start, last),
+                                deg ? ExpressionUnits::Degrees : ExpressionUnits::Plain, "--deg");
       } catch (const std::invalid_argument& e) {
         return e.what();
       }

@@ -22,6 +22,9 @@ struct Grammar {
   bool qd = false;           // a JSON object may carry "qd" (velocity)
   bool v = false;            // a JSON object may carry "v" (velocity-ik)
   const char* item = "q";    // names values in messages: "for q2"; nullptr: "at position 2"
+  // --deg: the fields (revolute joints) given in degrees, where an expression using pi is an
+  // error (pi/2 would otherwise be read as pi/2 degrees); nullptr: none.
+  const std::vector<bool>* degree_fields = nullptr;
 };
 
 struct ParsedLine {

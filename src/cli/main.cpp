@@ -146,12 +146,12 @@ int main(int argc, char** argv) {
   add_velocity_ik(app, registry);
   add_singularities(app, registry);
 
-  // Usage errors name the subcommand: "moro-cli rank: --tol: ...".
+  // Usage errors name the subcommand: "moro-cli: error: rank: --tol: ...".
   const Command* chosen = nullptr;
   if (argc >= 2)
     for (const Command& c : registry)
       if (c.app->check_name(argv[1])) chosen = &c;
-  const std::string who = chosen ? "moro-cli " + chosen->app->get_name() + ": " : "";
+  const std::string who = chosen ? chosen->app->get_name() + ": " : "";
   const std::string hint = chosen ? " (see 'moro-cli " + chosen->app->get_name() + " --help')"
                                   : " (see 'moro-cli --help')";
   try {

@@ -125,6 +125,10 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
         throw UsageError("--q: expected joint values, got the option '" + o.q.substr(0, 40) + "'");
       g.expressions = true;
       g.qd = g.v = false;  // --q is one configuration; rates come from their options
+      std::vector<bool> degree_fields;
+      if (o.deg)
+        for (int j = 1; j <= robot.dof(); ++j) degree_fields.push_back(robot.is_revolute(j));
+      g.degree_fields = &degree_fields;
       const std::string err = parse_line(o.q.data(), o.q.data() + o.q.size(), g, parsed);
       if (!err.empty()) throw ConfigError("--q: " + err);
       in.line = 0;
@@ -133,6 +137,9 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
       out.flush();
       return;
     }
+    if (o.robot_path == "-")
+      throw UsageError("ROBOT '-' reads the robot file from stdin, so configurations cannot come "
+                       "from there too: pass --q=Q");
     if (isatty(STDIN_FILENO))
       throw UsageError(
           "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "

@@ -19,7 +19,7 @@ void add_task_option(CLI::App* sub, TaskOptions& t) {
 void add_tol_option(CLI::App* sub, TaskOptions& t) {
   sub->add_option("--tol", t.tol,
                   "singular values above TOL count towards the rank (absolute; default "
-                  "max(m,n)*eps*sigma_max)");
+                  "1e-10 * S, S the task's scale over the arm; docs/analysis.md)");
 }
 
 Task resolve_task(const TaskOptions& t) {
@@ -59,6 +59,21 @@ const char* tolerance_source(bool given) {
 
 std::string rank_max_preamble(const RankMax& rm) {
   return "rank_max: " + rm.method() + "\n\n";
+}
+
+std::string analysis_preamble(const TaskAnalysis& a) {
+  std::string s = "rank_max: " + a.rank_max_info().method() + "\n";
+  if (a.tolerance_given())
+    return s + "tolerance: " + small_number(a.tolerance(), 0) +
+           " (--tol, absolute, on the singular values of J)\n\n";
+  s += "tolerance: " + small_number(a.tolerance(), 0) + " = 1e-10 * S, S = " +
+       small_number(a.scale().reference, 0) + ", the task's scale";
+  if (a.decides_scaled()) s += " (decided on J with angular rows, prismatic columns times S)";
+  return s + "; docs/analysis.md\n\n";
+}
+
+std::string tolerance_note(const TaskAnalysis& a) {
+  return a.tolerance_given() ? "(given by --tol)" : "(default 1e-10 * S, see the first lines)";
 }
 
 std::string small_number(double v, int precision) {

@@ -12,6 +12,7 @@
 #include "jacobian_at.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
+#include "moro/task_analysis.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
 #include "target_options.hpp"
@@ -20,7 +21,7 @@ namespace moro::cli {
 
 struct TaskOptions {
   std::string task = "full";
-  std::string tol;  // empty: the default max(m,n)*eps*sigma_max
+  std::string tol;  // empty: the default 1e-10 * S (TaskAnalysis)
 };
 
 // What every task-Jacobian command (rank, nullspace, velocity, velocity-ik, singularities) takes:
@@ -49,7 +50,7 @@ std::optional<double> resolve_tolerance(const std::string& text, const std::stri
 Eigen::VectorXd parse_vector_option(const std::string& text, const std::string& option, int size,
                                     const std::string& what);
 
-// The JSON tolerance_source: the token "given" (--tol) or "default" (max(m,n)*eps*sigma_max).
+// The JSON tolerance_source: the token "given" (--tol) or "default" (1e-10 * the task's scale S).
 const char* tolerance_source(bool given);
 
 // The JSON rank_max_method: a token; the sentence (RankMax::method()) goes once into tables
@@ -57,6 +58,11 @@ const char* tolerance_source(bool given);
 constexpr const char* kRankMaxMethod = "sampled";
 // "rank_max: <how it was estimated>\n\n", the table preamble of rank and nullspace.
 std::string rank_max_preamble(const RankMax& rm);
+// Once per run, at the top of a table: how rank_max was estimated and which tolerance decides
+// the rank (the default 1e-10 * S with S, or --tol).
+std::string analysis_preamble(const TaskAnalysis& a);
+// "(given by --tol)" or "(default 1e-10 * S, see the first line)" after a table's tolerance.
+std::string tolerance_note(const TaskAnalysis& a);
 
 // A number for a table that keeps tiny values (tolerances, residuals) instead of showing 0:
 // `precision` significant digits (default 6).
@@ -75,6 +81,7 @@ void write_target(JsonWriter& w, const Target& t);
 
 // The rank part of a table record (singular values, rank, rank_max, condition, ...), shared by
 // rank and nullspace; defined in cmd_rank.cpp.
-std::string rank_table(const Task& task, const Target& t, const RankInfo& info, int p);
+std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
+                       const TaskAnalysis& a, int p);
 
 }  // namespace moro::cli

@@ -48,7 +48,7 @@ TEST(RankCli, ContractKeysAndTwoLinkClosedForm) {
   EXPECT_EQ(keys(j),
             (std::set<std::string>{"q", "task", "rank", "rank_max", "singular", "singular_values",
                                    "tolerance", "condition", "manipulability", "full_rank",
-                                   "tolerance_source", "rank_max_method"}));
+                                   "tolerance_source", "rank_max_method", "sigma_min"}));
   EXPECT_EQ(j["task"], json({"vx", "vy"}));
   EXPECT_NEAR(j["manipulability"].get<double>(), 6.0, 1e-13);  // a1 a2 |sin q2|
   EXPECT_EQ(j["rank"], 2);
@@ -58,9 +58,13 @@ TEST(RankCli, ContractKeysAndTwoLinkClosedForm) {
   EXPECT_GE(s(0), s(1));
   EXPECT_NEAR(s(0) * s(1), 6.0, 1e-13);
   EXPECT_NEAR(j["condition"].get<double>(), s(0) / s(1), 1e-13);
-  // Default tolerance max(m,n) eps sigma_max.
-  EXPECT_DOUBLE_EQ(j["tolerance"].get<double>(), 2 * 2.220446049250313e-16 * s(0));
-  EXPECT_EQ(j["tolerance_source"].get<std::string>().rfind("default", 0), 0u);
+  // Default tolerance 1e-10 S, S the longest lever arm seen: the distance from axis 1 to the
+  // tool, sqrt(a1^2 + a2^2 + 2 a1 a2 cos q2), at most a1 + a2 = 5 (and near it over 64 samples).
+  EXPECT_LE(j["tolerance"].get<double>(), 1e-10 * 5 * (1 + 1e-15));
+  EXPECT_GE(j["tolerance"].get<double>(), 1e-10 * 4.5);
+  EXPECT_EQ(j["tolerance_source"], "default");
+  // sigma_min: the rank_max-th singular value (one kind of row, no prismatic joint: J's own).
+  EXPECT_EQ(j["sigma_min"].get<double>(), s(1));
 
   const json z = one(run_cli({"rank", arm, "--q=0.4,0", "--task=vx,vy", "--format=json"}));
   EXPECT_EQ(z["manipulability"], 0);
@@ -104,9 +108,18 @@ TEST(RankCli, Planar3RNotSingularWhereMoroWouldSayFullRankLost) {
   EXPECT_EQ(b["full_rank"], false);  // rank < min(m, n): moro would call it singular
   EXPECT_TRUE(b["condition"].is_null());
   EXPECT_EQ(b["manipulability"], 0);
-  ASSERT_EQ(b["lost_directions"].size(), 1u);
-  EXPECT_NEAR(std::abs(b["lost_directions"][0][2].get<double>()), 1.0, 1e-15);  // vz
+  // vz is out of reach everywhere, so it is not lost here: nothing is.
+  EXPECT_EQ(b["lost_directions"].size(), 0u);
   EXPECT_EQ(b["singular_values"].size(), 3u);
+  // Stretched (q2 = q3 = 0), the radial direction (cos q1, sin q1, 0) is lost, and only it.
+  const json c = one(
+      run_cli({"rank", r3, "--q=0.2,0,0", "--task=vx,vy,vz", "--format=json", "--lost-directions"}));
+  EXPECT_EQ(c["rank"], 1);
+  ASSERT_EQ(c["lost_directions"].size(), 1u);
+  const json& u = c["lost_directions"][0];
+  EXPECT_NEAR(std::abs(u[0].get<double>() * std::cos(0.2) + u[1].get<double>() * std::sin(0.2)),
+              1.0, 1e-12);
+  EXPECT_NEAR(u[2].get<double>(), 0.0, 1e-12);
 }
 
 TEST(RankCli, CartesianOrientationRankZeroAndGivenTolerance) {

@@ -120,9 +120,9 @@ TEST(BadInput, OptionsAreExit2NamingTheOption) {
       {{"jacobian", k2R, "--q=0,0", "--q=1,1"}, "", 2, {"--q"}},
       {{"jacobian", k2R, "--q", "--format=json"}, "", 2, {"--q", "--format=json"}},
       // Option errors name the subcommand; misspellings get the nearest option.
-      {{"jacobian", k2R, "--q=0,0", "--fromat=json"}, "", 2, {"moro-cli jacobian: ", "--format?"}},
+      {{"jacobian", k2R, "--q=0,0", "--fromat=json"}, "", 2, {"error: jacobian: ", "--format?"}},
       {{"rank", k2R, "--q=0,0", "--lost-direction"}, "", 2, {"did you mean --lost-directions?"}},
-      {{"fk", k2R, "--q=0,0", "-x"}, "", 2, {"moro-cli fk: ", "'-x'"}},
+      {{"fk", k2R, "--q=0,0", "-x"}, "", 2, {"error: fk: ", "'-x'"}},
       {{"fk", k2R, "--q=0,0", "-f", "xml"}, "", 2, {"--format", "'xml'"}},
       // Flags take no value.
       {{"fk", k2R, "--q=0,0", "--deg=false"}, "", 2, {"--deg is a flag", "'--deg=false'"}},

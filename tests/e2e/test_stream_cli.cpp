@@ -179,16 +179,16 @@ TEST(StreamCli, TableConfigurationsHaveRoundTripDigits) {
 TEST(StreamCli, OptionErrorsNameTheSubcommandAndSuggest) {
   EXPECT_EQ(
       error_problems(run_cli({"rank", k2R, "--q=0,0", "--fromat=json"}), 2,
-                     {"moro-cli rank: ", "unknown option '--fromat'", "did you mean --format?"}),
+                     {"error: rank: ", "unknown option '--fromat'", "did you mean --format?"}),
       "");
   EXPECT_EQ(error_problems(run_cli({"velocity-ik", k2R, "--q=0,0", "--damp=1", "--v=1,0,0,0,0,0"}),
-                           2, {"moro-cli velocity-ik: ", "'--damp'", "did you mean --damping?"}),
+                           2, {"error: velocity-ik: ", "'--damp'", "did you mean --damping?"}),
             "");
   EXPECT_EQ(error_problems(run_cli({"fk", k2R, "--q=0,0", "--zzzzzzzz"}), 2,
-                           {"moro-cli fk: ", "unknown option '--zzzzzzzz'"}),
+                           {"error: fk: ", "unknown option '--zzzzzzzz'"}),
             "");
   EXPECT_EQ(error_problems(run_cli({"point-jacobian", k2R, "--q=0,0", "--link=3", "--point=0,0,0"}),
-                           2, {"moro-cli point-jacobian: ", "--link"}),
+                           2, {"error: point-jacobian: ", "--link"}),
             "");
   // -f is --format, with a separate value too.
   const auto a = run_cli({"jacobian", k2R, "--q=0.3,0.4", "-f", "json"});
@@ -199,7 +199,7 @@ TEST(StreamCli, OptionErrorsNameTheSubcommandAndSuggest) {
   // Flags take no value: --deg=false would read degrees as radians.
   EXPECT_EQ(
       error_problems(run_cli({"fk", k2R, "--q=0,90", "--deg=false"}), 2,
-                     {"moro-cli fk: ", "--deg is a flag and takes no value, got '--deg=false'"}),
+                     {"error: fk: ", "--deg is a flag and takes no value, got '--deg=false'"}),
       "");
   EXPECT_EQ(error_problems(run_cli({"fk", k2R, "--q=0,0", "--all-frames=yes"}), 2,
                            {"--all-frames is a flag"}),
@@ -262,7 +262,7 @@ TEST(StreamCli, RankRecordsAreSmallWithTokensNotSentences) {
   // Tables: the sentence once per run, at the top.
   const auto t = run_cli({"rank", kPuma}, "0 0 0 0 0 0\n0.1 0.2 0.3 0.4 0.5 0.6\n0 0 0 0 0 0\n");
   ASSERT_EQ(t.exit_code, 0) << t.err;
-  EXPECT_EQ(t.out.rfind("rank_max: sampled: largest rank at ", 0), 0u) << t.out.substr(0, 200);
+  EXPECT_EQ(t.out.rfind("rank_max: sampled: the largest rank at ", 0), 0u) << t.out.substr(0, 200);
   size_t count = 0;
   for (size_t at = t.out.find("seeded random"); at != std::string::npos;
        at = t.out.find("seeded random", at + 1))
