@@ -43,7 +43,7 @@ NullSetup setup_nullspace(const NullOptions& o) {
     qd = parse_vector_option(o.project, "--project", robot.dof(), "joint rates");
   TaskAnalysis analysis(robot, task, t, TolerancePolicy{tol});
   Eigen::VectorXd unit = joint_unit(robot, o.common.deg);
-  return {std::move(robot), t,    task, tol, std::move(analysis), qd, unit, task.names(),
+  return {std::move(robot),  t, task, tol, std::move(analysis), qd, unit, task.names(),
           o.common.precision};
 }
 

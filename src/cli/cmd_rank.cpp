@@ -65,7 +65,7 @@ RankSetup setup_rank(const RankOptions& o) {
   const Task task = resolve_task(o.task);
   const std::optional<double> tol = resolve_tolerance(o.task.tol, "--tol");
   TaskAnalysis analysis(robot, task, t, TolerancePolicy{tol});
-  RankSetup s{std::move(robot), t, task, tol, std::move(analysis), task.names(),
+  RankSetup s{std::move(robot),   t, task, tol, std::move(analysis), task.names(),
               o.common.precision, ""};
   s.task_fields = constant_fields([&](JsonWriter& c) {
     c.key("task").strings(s.names);
@@ -130,12 +130,13 @@ struct RankCmd : StreamHooks {
            " min(m,n) = " + std::to_string(std::min(s.task.size(), s.robot.dof())) + ")\n";
     const auto sm = r.a.sigma_min();
     out += "condition: " + (info.condition ? table_number(*info.condition, p) : "inf") +
-           "   manipulability: " + table_number(info.manipulability, p) + "   sigma_min: " +
-           (sm ? small_number(*sm, p) : std::string("none")) + "\n";
+           "   manipulability: " + table_number(info.manipulability, p) +
+           "   sigma_min: " + (sm ? small_number(*sm, p) : std::string("none")) + "\n";
     if (r.lost.cols() > 0)
-      out += "lost directions (task-space unit vectors the arm cannot move in here, but can "
-             "elsewhere):\n" +
-             format_matrix(r.lost, s.names, labels("u", r.lost.cols(), info.rank + 1), p);
+      out +=
+          "lost directions (task-space unit vectors the arm cannot move in here, but can "
+          "elsewhere):\n" +
+          format_matrix(r.lost, s.names, labels("u", r.lost.cols(), info.rank + 1), p);
     out += "\n";
   }
 };

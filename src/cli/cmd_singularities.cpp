@@ -85,8 +85,8 @@ CheckSetup setup_check(const SingularityCliOptions& o) {
   const SingularityOptions so = singularity_options(robot, o);
   TaskAnalysis analysis(robot, so.task, so.target, TolerancePolicy{so.tol, so.relative_tolerance});
   const int rank_max = analysis.rank_max();
-  return {std::move(robot),  so,         std::move(analysis), rank_max, so.task.names(),
-          o.task.task,       o.common.precision};
+  return {std::move(robot), so,          std::move(analysis), rank_max,
+          so.task.names(),  o.task.task, o.common.precision};
 }
 
 struct Check : StreamHooks {
@@ -223,7 +223,9 @@ std::string family_table(const Robot& robot, const SingularFamily& f, const std:
     Eigen::VectorXd v(static_cast<Eigen::Index>(f.values.size()));
     for (size_t i = 0; i < f.values.size(); ++i)
       v(static_cast<Eigen::Index>(i)) = shown(robot, deg, f.depends_on[0], f.values[i]);
-    s += "  values of q" + std::to_string(f.depends_on[0]) + ": " + format_vector(v, p) + "\n";
+    // Round-trip digits: a value or example copied from the table is singular in check mode.
+    s += "  values of q" + std::to_string(f.depends_on[0]) + ": " + format_configuration(v, p) +
+         "\n";
   }
   if (f.depends_on.size() == 2) {
     const auto& pts = f.curve.empty() ? f.points : f.curve;
@@ -235,7 +237,7 @@ std::string family_table(const Robot& robot, const SingularFamily& f, const std:
     if (pts.size() > 12) s += "    ... (--format=json lists them all)\n";
   }
   for (const Eigen::VectorXd& q : f.examples)
-    s += "  example: " + format_vector(shown(robot, deg, q), p) + "\n";
+    s += "  example: " + format_configuration(shown(robot, deg, q), p) + "\n";
   const size_t shown_facts = verbose ? f.geometry.size() : kShownFacts;
   for (const std::string& g : fact_texts(f.geometry, shown_facts)) s += "  geometry: " + g + "\n";
   if (f.geometry.size() > shown_facts)
@@ -345,7 +347,8 @@ void add_singularities(CLI::App& app, Registry& registry) {
       "check configurations for singularity, or --search the arm's singular families");
   add_analysis_options(sub, *o);
   sub->add_option("--tol", o->task.tol,
-                  "absolute tolerance: sigma <= TOL counts as zero (default 1e-10 * S, the task's scale; as in rank)");
+                  "absolute tolerance: sigma <= TOL counts as zero (default 1e-10 * S, the task's "
+                  "scale; as in rank)");
   sub->add_flag("--search", o->search,
                 "search the joint space (within the limits) for singular families");
   sub->add_option("--samples", o->samples, "--search: number of seeded starts")

@@ -1,9 +1,8 @@
 #include "common_options.hpp"
 
-#include <cstdio>
-
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "moro/robot_file.hpp"
 

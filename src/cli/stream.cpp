@@ -138,8 +138,9 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
       return;
     }
     if (o.robot_path == "-")
-      throw UsageError("ROBOT '-' reads the robot file from stdin, so configurations cannot come "
-                       "from there too: pass --q=Q");
+      throw UsageError(
+          "ROBOT '-' reads the robot file from stdin, so configurations cannot come "
+          "from there too: pass --q=Q");
     if (isatty(STDIN_FILENO))
       throw UsageError(
           "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "
@@ -173,8 +174,8 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
 
 std::string table_header(const Robot& robot, const CommonOptions& o, const Input& in) {
   std::string h = "robot: " + (robot.name().empty() ? o.robot_path : robot.name()) + " (" +
-                  std::to_string(robot.dof()) +
-                  " joints)   q = " + format_configuration(in.given, o.precision) +
+                  std::to_string(robot.dof()) + (robot.dof() == 1 ? " joint" : " joints") +
+                  ")   q = " + format_configuration(in.given, o.precision) +
                   (o.deg ? " (deg)" : "");
   if (in.line) h += "   [stdin line " + std::to_string(in.line) + "]";
   h += "\n";

@@ -66,8 +66,8 @@ std::string analysis_preamble(const TaskAnalysis& a) {
   if (a.tolerance_given())
     return s + "tolerance: " + small_number(a.tolerance(), 0) +
            " (--tol, absolute, on the singular values of J)\n\n";
-  s += "tolerance: " + small_number(a.tolerance(), 0) + " = 1e-10 * S, S = " +
-       small_number(a.scale().reference, 0) + ", the task's scale";
+  s += "tolerance: " + small_number(a.tolerance(), 0) +
+       " = 1e-10 * S, S = " + small_number(a.scale().reference, 0) + ", the task's scale";
   if (a.decides_scaled()) s += " (decided on J with angular rows, prismatic columns times S)";
   return s + "; docs/analysis.md\n\n";
 }

@@ -12,9 +12,9 @@
 #include "jacobian_at.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
-#include "moro/task_analysis.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
+#include "moro/task_analysis.hpp"
 #include "target_options.hpp"
 
 namespace moro::cli {
