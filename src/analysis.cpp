@@ -93,27 +93,6 @@ RankInfo analyse_rank(const Eigen::MatrixXd& Jt, std::optional<double> tol, int 
                       static_cast<int>(Jt.cols()), tol, rank_max);
 }
 
-RankAnalyser::RankAnalyser(int m, int n) : svd_(m, n) {
-  info_.singular_values.resize(std::min(m, n));
-}
-
-const RankInfo& RankAnalyser::analyse(const Eigen::MatrixXd& Jt, std::optional<double> tol,
-                                      int rank_max) {
-  svd_.compute(Jt);
-  analyse_rank(svd_.singularValues(), static_cast<int>(Jt.rows()), static_cast<int>(Jt.cols()), tol,
-               rank_max, info_);
-  return info_;
-}
-
-Eigen::MatrixXd lost_directions(const Eigen::MatrixXd& Jt, int rank) {
-  const Eigen::Index m = Jt.rows();
-  if (rank >= m) return Eigen::MatrixXd(m, 0);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jt, Eigen::ComputeFullU);
-  Eigen::MatrixXd U = svd.matrixU().rightCols(m - rank);
-  fix_signs(U);
-  return U;
-}
-
 Limits sampling_range(const Robot& robot, int i) {
   const DHJoint& j = robot.joint(i);
   if (j.limits) return *j.limits;

@@ -19,6 +19,7 @@ namespace moro::detail {
 // of one robot. Every decision (rank, level) is the TaskAnalysis one.
 class Evaluator {
  public:
+  // rank_max < 0: estimated by the task analysis.
   Evaluator(const Robot& robot, const SingularityOptions& opts, int rank_max);
 
   const Robot& robot() const { return analysis_.robot(); }

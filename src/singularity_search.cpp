@@ -410,8 +410,10 @@ void add_meets(Meets& m, const Key& key, const std::vector<Key>& meets) {
 SearchResult search_singularities(const Robot& robot, const SearchOptions& opts) {
   const SingularityOptions& so = opts.singularity;
   SearchResult out;
-  out.rank_max = estimate_rank_max(robot, so.task, so.target).rank_max;
-  Evaluator ev(robot, so, out.rank_max);
+  // The evaluator's task analysis estimates rank_max (and the tolerance) once, as `rank` does.
+  Evaluator ev(robot, so, -1);
+  out.rank_max = ev.rank_max();
+  out.tolerance = ev.analysis().tolerance();
   for (int j = 1; j <= robot.dof(); ++j) {
     out.ranges.push_back(ev.range(j));
     out.assumed.push_back(!robot.joint(j).limits);

@@ -38,7 +38,7 @@ void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt);
 struct RankInfo {
   Eigen::VectorXd singular_values;  // descending, min(m, n) of them
   double tolerance = 0;             // sigma > tolerance counts towards the rank
-  bool tolerance_given = false;     // --tol, or the default max(m,n)*eps*sigma_max
+  bool tolerance_given = false;     // --tol given, else the default of the producer
   int rank = 0;                     // never above rank_max
   int rank_max = 0;
   bool singular = false;            // rank < rank_max
@@ -47,8 +47,10 @@ struct RankInfo {
   double manipulability = 0;        // sqrt(det(J J^T)); 0 where m > n or rank < m
 };
 
-// Rank analysis of the m x n task Jacobian Jt. tol: absolute tolerance, or none for the default.
-// The counted rank is capped at rank_max: sigmas beyond it are round-off of true zeros.
+// Rank analysis of a bare m x n matrix Jt. tol: absolute tolerance, or none for the bare-matrix
+// default max(m,n)*eps*sigma_max. The counted rank is capped at rank_max. For an arm, use
+// TaskAnalysis (task_analysis.hpp): its tolerance is unit-free and never collapses; every
+// moro-cli command decides ranks there.
 RankInfo analyse_rank(const Eigen::MatrixXd& Jt, std::optional<double> tol, int rank_max);
 // As above, from singular values already computed (descending).
 RankInfo analyse_rank(const Eigen::VectorXd& singular_values, int m, int n,
@@ -56,23 +58,6 @@ RankInfo analyse_rank(const Eigen::VectorXd& singular_values, int m, int n,
 // As above into `out`, reusing its storage (no allocation once sizes match).
 void analyse_rank(const Eigen::VectorXd& singular_values, int m, int n, std::optional<double> tol,
                   int rank_max, RankInfo& out);
-
-// The rank analysis of many m x n task Jacobians with one preallocated SVD (no allocation per
-// call): the fast path of `moro-cli rank` over streams of configurations.
-class RankAnalyser {
- public:
-  RankAnalyser(int m, int n);
-  // Jt must be m x n. The reference stays valid until the next call.
-  const RankInfo& analyse(const Eigen::MatrixXd& Jt, std::optional<double> tol, int rank_max);
-
- private:
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-  RankInfo info_;
-};
-
-// Task-space directions the arm cannot move in at this configuration: the m - rank left
-// singular vectors of Jt beyond `rank` (m x (m - rank), orthonormal, signs as fix_signs).
-Eigen::MatrixXd lost_directions(const Eigen::MatrixXd& Jt, int rank);
 
 // The range joint i (1-based) is sampled from: its limits, else (-pi, pi] for revolute joints
 // and [-L, L] for prismatic ones, L = max(1, sum of |a| + |d| over the table).

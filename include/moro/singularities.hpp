@@ -111,6 +111,7 @@ struct SearchOptions {
 
 struct SearchResult {
   int rank_max = 0;
+  double tolerance = 0;        // absolute: --tol, or 1e-10 * S (the task analysis' default)
   std::vector<Limits> ranges;  // the range searched per joint (limits, or the assumed range)
   std::vector<bool> assumed;   // range[i] not from the file's limits
   int started = 0;             // starts made: samples, unless the work budget ran out first

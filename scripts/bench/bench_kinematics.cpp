@@ -123,7 +123,8 @@ void BM_ForwardJPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardJPoint);
 
-// The rank SVD alone (moro::analyse_rank of a 6 x 6 Jacobian), Jacobians computed beforehand.
+// The rank SVD alone (moro::analyse_rank of a bare 6 x 6 Jacobian), Jacobians computed
+// beforehand.
 void BM_AnalyseRank(benchmark::State& state) {
   const moro::Robot& robot = puma();
   const Eigen::MatrixXd& Q = configurations();

@@ -283,9 +283,8 @@ void run_search(const SingularityCliOptions& o) {
     w.key("task").strings(rows);
     write_target(w, so.singularity.target);
     w.key("rank_max").value(r.rank_max);
-    if (so.singularity.tol)
-      w.key("tolerance").value(*so.singularity.tol);
-    else
+    w.key("tolerance").value(r.tolerance);
+    if (!so.singularity.tol)
       w.key("relative_tolerance").value(so.singularity.relative_tolerance);
     w.key("seed").value(static_cast<unsigned long>(o.seed)).key("samples").value(o.samples);
     w.key("started").value(r.started);

@@ -192,16 +192,19 @@ TEST(Rank, ToleranceRules) {
   EXPECT_EQ(info.manipulability, 0.0);
 }
 
-TEST(Rank, AnalyserMatchesStatelessAndManipulabilityIsSqrtDet) {
+TEST(Rank, ReusedAnalysisMatchesAFreshOneAndManipulabilityIsSqrtDet) {
   const Robot r = iiwa();
   std::mt19937_64 rng(7);
   const Task t = moro::parse_task("position");
-  moro::RankAnalyser an(3, 7);
+  moro::TaskAnalysis reused(r, t, moro::Target::tool());
   for (int k = 0; k < 20; ++k) {
-    const Eigen::MatrixXd Jt = task_J(r, moro::random_configuration(r, rng), t);
-    const moro::RankInfo& a = an.analyse(Jt, std::nullopt, 3);
-    const moro::RankInfo b = moro::analyse_rank(Jt, std::nullopt, 3);
+    const Eigen::VectorXd q = moro::random_configuration(r, rng);
+    const Eigen::MatrixXd Jt = task_J(r, q, t);
+    reused.compute(q, moro::TaskAnalysis::Needs::Values);
+    const moro::RankInfo a = reused.info();
+    const moro::RankInfo b = analyse(r, q, t);
     EXPECT_EQ(a.singular_values, b.singular_values);
+    EXPECT_EQ(a.rank, b.rank);
     EXPECT_NEAR(a.manipulability, std::sqrt((Jt * Jt.transpose()).determinant()),
                 1e-12 * a.manipulability);
   }
