@@ -24,22 +24,6 @@ namespace {
 
 constexpr size_t kMaxFileSize = 16u << 20;
 
-// Levenshtein distance, for "did you mean" hints on misspelt keys.
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // The length of the valid UTF-8 sequence (RFC 3629: no overlong forms, surrogates or code points
 // above U+10FFFF) starting at s[i], or 0 if the bytes there are not one.
 size_t utf8_sequence(const std::string& s, size_t i) {

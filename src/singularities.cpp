@@ -35,7 +35,7 @@ const Eigen::VectorXd& Evaluator::sigmas(const Eigen::VectorXd& q) {
   return analysis_.decision_values();
 }
 
-double Evaluator::tolerance(const Eigen::VectorXd&) const {
+double Evaluator::tolerance() const {
   return analysis_.tolerance();
 }
 
@@ -44,7 +44,7 @@ int Evaluator::rank(const Eigen::VectorXd& sv) const {
   int r = 0;
   for (Eigen::Index i = 0; i < sv.size(); ++i)
     if (sv(i) > tol) ++r;
-  return std::min(r, rank_max());
+  return r;  // as TaskAnalysis::rank(): not capped
 }
 
 double Evaluator::level(const Eigen::VectorXd& q, int k) {
@@ -159,6 +159,7 @@ SingularityCheck check_singularity(TaskAnalysis& analysis, const Eigen::VectorXd
   out.rank_max = analysis.rank_max();
   out.singular = analysis.singular();
   out.sigma_min = analysis.sigma_min();
+  out.decision_sigma_min = analysis.decision_sigma_min();
   out.lost_directions = analysis.lost_directions();
   out.null_motions = analysis.null_space().basis;
   return out;

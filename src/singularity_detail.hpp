@@ -14,9 +14,10 @@
 
 namespace moro::detail {
 
-// Evaluates the decision matrix of the task analysis (the task Jacobian, with angular rows scaled
-// by L for a mixed task under the default tolerance) and its singular values at configurations
-// of one robot. Every decision (rank, level) is the TaskAnalysis one.
+// Evaluates the decision matrix of the task analysis (D Jt C: the task Jacobian with angular rows
+// and prismatic columns scaled by the arm's length where units mix, see TaskAnalysis) and its
+// singular values at configurations of one robot. Every decision (rank, level) is the
+// TaskAnalysis one.
 class Evaluator {
  public:
   // rank_max < 0: estimated by the task analysis.
@@ -33,9 +34,9 @@ class Evaluator {
   const Eigen::MatrixXd& task_J(const Eigen::VectorXd& q);
   // Its singular values at q, descending (min(m, n)).
   const Eigen::VectorXd& sigmas(const Eigen::VectorXd& q);
-  // The absolute tolerance of the analysis (constant per run; the argument is not used).
-  double tolerance(const Eigen::VectorXd& sv) const;
-  // Rank as the contract counts it (sigma > tolerance, capped at rank_max).
+  // The absolute tolerance of the analysis (constant per run).
+  double tolerance() const;
+  // Rank as TaskAnalysis counts it (decision values above the tolerance).
   int rank(const Eigen::VectorXd& sv) const;
   int rank_at(const Eigen::VectorXd& q) { return rank(sigmas(q)); }
   // sigma_{k+1} / tolerance at q: <= 1 means rank <= k (k < min(m, n)); large means rank > k.

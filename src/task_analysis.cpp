@@ -130,7 +130,7 @@ TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, Toleran
     ++rank_max_.evaluated;
   }
   if (rank_max_override >= 0) rank_max_.rank_max = std::min(rank_max_override, cap);
-  // A given --tol is absolute on the singular values of J itself, as the contract says.
+  // A given --tol is absolute on the singular values of J itself, as docs/cli.md says.
   scaled_ = (scale_.mixed || scale_.prismatic_scaled) && !policy_.tol;
   row_scale_ = row_scales(task_, scale_, scaled_);
   col_scale_ = col_scales(robot_, scale_, scaled_);
@@ -162,7 +162,9 @@ void TaskAnalysis::compute_from(const Jacobian& J, Needs needs) {
     svd_.compute(Jt_, options);
   }
   have_plain_ = false;
-  rank_ = std::min(count_above(svd_.singularValues(), tolerance_), rank_max());
+  // Not capped at rank_max: under this tolerance round-off (~1e-16 S) never counts, and a
+  // configuration outside the sampled limits can genuinely exceed what they reach.
+  rank_ = count_above(svd_.singularValues(), tolerance_);
 }
 
 const Eigen::VectorXd& TaskAnalysis::singular_values() {
@@ -174,9 +176,14 @@ const Eigen::VectorXd& TaskAnalysis::singular_values() {
   return svd_plain_.singularValues();
 }
 
-std::optional<double> TaskAnalysis::sigma_min() const {
+std::optional<double> TaskAnalysis::decision_sigma_min() const {
   if (rank_max() == 0) return std::nullopt;
   return decision_values()(rank_max() - 1);
+}
+
+std::optional<double> TaskAnalysis::sigma_min() {
+  if (rank_max() == 0) return std::nullopt;
+  return singular_values()(rank_max() - 1);
 }
 
 std::optional<double> TaskAnalysis::condition() {
@@ -210,7 +217,7 @@ RankInfo TaskAnalysis::info() {
 
 namespace {
 // Orthonormal columns spanning D X (the directions orthogonal to the range of Jt when X spans
-// those orthogonal to the range of D Jt), signs as fix_signs.
+// those orthogonal to the range of D Jt); the caller fixes the signs.
 Eigen::MatrixXd orthonormal_image(const Eigen::VectorXd& d, const Eigen::MatrixXd& X) {
   if (X.cols() == 0) return X;
   const Eigen::MatrixXd Y = d.asDiagonal() * X;

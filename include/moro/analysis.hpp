@@ -34,7 +34,7 @@ Eigen::MatrixXd task_jacobian(const Jacobian& J, const Task& task);
 // As above into Jt (no allocation once Jt has the right size).
 void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt);
 
-// Singular values and rank of a task Jacobian, as the contract defines them.
+// Singular values and rank of a task Jacobian, as docs/cli.md defines them.
 struct RankInfo {
   Eigen::VectorXd singular_values;  // descending, min(m, n) of them
   double tolerance = 0;             // sigma > tolerance counts towards the rank

@@ -44,7 +44,7 @@ class Frames {
 void forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Frames& out);
 Frames forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q);
 
-// DH transform A_i of row i (1-based) at joint value q_i, as in the contract.
+// DH transform A_i of row i (1-based) at joint value q_i, as docs/theory.md writes it.
 Eigen::Matrix4d dh_transform(const Robot& robot, int i, double q_i);
 
 }  // namespace moro

@@ -36,7 +36,10 @@ struct SingularityCheck {
   int rank_max = 0;
   bool singular = false;
   double tolerance = 0;             // absolute, as used at this q
-  std::optional<double> sigma_min;  // sigma_r, the r = rank_max-th singular value (none if r = 0)
+  std::optional<double> sigma_min;  // sigma_r of Jt, r = rank_max (none if r = 0)
+  // sigma_r of the matrix the rank is decided on (compared with tolerance; == sigma_min unless
+  // the task or arm mixes units, see TaskAnalysis).
+  std::optional<double> decision_sigma_min;
   Eigen::VectorXd singular_values;  // descending, min(m, n)
   // m x (rank_max - rank): unit task-space directions the arm cannot move in (rows = task rows),
   // the left singular vectors beyond the rank minus those the task can never reach.

@@ -1,8 +1,10 @@
 // The task analysis: one definition of rank and singularity for a task Jacobian, one tolerance
 // policy, one code path (docs/analysis.md, docs/theory.md). Built once per robot, task and target
 // (it samples the arm for rank_max and for the task's scale); compute(q) then does one forward
-// pass and one SVD, and rank, sigma_min, condition, lost directions and the null space are
-// queries on that SVD. Used by rank, nullspace, velocity-ik and singularities.
+// pass and one SVD of the decision matrix, and rank, lost directions and the null space are
+// queries on that SVD. J's own singular values (condition, manipulability) are that SVD's too,
+// unless the task or the arm mixes units (D or C != I): then a values-only SVD of Jt is added
+// on first use. Used by rank, nullspace, velocity-ik and singularities.
 #pragma once
 
 #include <Eigen/Core>
@@ -79,16 +81,21 @@ class TaskAnalysis {
   const Eigen::MatrixXd& Jt() const { return Jt_; }  // m x n task Jacobian
   // The m x n matrix the rank is decided on: D Jt C, or Jt itself when not scaled.
   const Eigen::MatrixXd& decision_matrix() const { return scaled_ ? Jd_ : Jt_; }
-  // The singular values of Jt, descending, min(m, n) (those of the contract, as numpy gives).
+  // The singular values of Jt, descending, min(m, n) (those docs/cli.md reports, as numpy gives).
   const Eigen::VectorXd& singular_values();
   // The values the rank is decided on: those of D Jt C (== singular_values() unless scaled).
   const Eigen::VectorXd& decision_values() const { return svd_.singularValues(); }
+  // The number of decision values above the tolerance. Not capped at rank_max: outside the
+  // sampled limits a configuration can exceed it (it is then not singular).
   int rank() const { return rank_; }
   bool singular() const { return rank_ < rank_max(); }
   bool full_rank() const { return rank_ == std::min(m(), n()); }
-  // The rank_max-th decision value (how far, in the 2-norm, from losing a direction); none when
+  // sigma_{rank_max} of Jt (how far, in the 2-norm, Jt is from losing a direction); none when
   // rank_max = 0.
-  std::optional<double> sigma_min() const;
+  std::optional<double> sigma_min();
+  // sigma_{rank_max} of the decision matrix: the value compared with tolerance() (== sigma_min()
+  // unless decides_scaled()).
+  std::optional<double> decision_sigma_min() const;
   // sigma_max / sigma_min(m, n) of Jt; none where rank < min(m, n) (infinite).
   std::optional<double> condition();
   // sqrt(det(Jt Jt^T)) = the product of the m singular values; 0 where m > n or rank < m.
@@ -97,7 +104,8 @@ class TaskAnalysis {
   RankInfo info();
 
   // Needs::Vectors only. Unit task-space directions (m x (rank_max - rank), orthonormal, rows as
-  // the task) the arm cannot move along here but can at generic configurations.
+  // the task) the arm cannot move along here but can at generic configurations. After
+  // compute_from() (no q to look near) directions no configuration reaches are included.
   Eigen::MatrixXd lost_directions();
   // Orthonormal joint rates that move nothing: n x (n - rank), signs as fix_signs; residual
   // ||Jt N||_2.

@@ -79,6 +79,7 @@ struct RankCmd : StreamHooks {
   struct Record {
     TaskAnalysis a;
     RankInfo info;
+    std::optional<double> sigma_min, decision_sigma_min;
     Eigen::MatrixXd lost;
   };
   RankSetup s;
@@ -87,13 +88,15 @@ struct RankCmd : StreamHooks {
 
   std::string table_preamble() const { return analysis_preamble(s.analysis); }
 
-  Record make_record() const { return {s.analysis, RankInfo(), Eigen::MatrixXd()}; }
+  Record make_record() const { return {s.analysis, RankInfo(), {}, {}, Eigen::MatrixXd()}; }
 
   // The analysis of one configuration: one SVD (values only unless lost directions are shown).
   void compute(const Input& in, Record& r) const {
     const bool lost = !json || directions_json;
     r.a.compute(in.q, lost ? TaskAnalysis::Needs::Vectors : TaskAnalysis::Needs::Values);
     r.info = r.a.info();
+    r.sigma_min = r.a.sigma_min();
+    r.decision_sigma_min = r.a.decision_sigma_min();
     if (lost) r.lost = r.a.lost_directions();
   }
 
@@ -110,11 +113,7 @@ struct RankCmd : StreamHooks {
     else
       w.null();
     w.key("manipulability").value(info.manipulability);
-    w.key("sigma_min");
-    if (const auto sm = r.a.sigma_min())
-      w.value(*sm);
-    else
-      w.null();
+    write_sigma_min(w, r.a, r.sigma_min, r.decision_sigma_min);
     w.key("tolerance_source").value(tolerance_source(s.tol.has_value()));
     w.key("rank_max_method").value(kRankMaxMethod);
     if (directions_json) w.key("lost_directions").columns(r.lost);
@@ -128,15 +127,14 @@ struct RankCmd : StreamHooks {
            " rank_max)   full rank: " + yes_no(info.full_rank) + " (rank " +
            (info.full_rank ? "=" : "<") +
            " min(m,n) = " + std::to_string(std::min(s.task.size(), s.robot.dof())) + ")\n";
-    const auto sm = r.a.sigma_min();
     out += "condition: " + (info.condition ? table_number(*info.condition, p) : "inf") +
-           "   manipulability: " + table_number(info.manipulability, p) +
-           "   sigma_min: " + (sm ? small_number(*sm, p) : std::string("none")) + "\n";
+           "   manipulability: " + table_number(info.manipulability, p) + "\n" +
+           sigma_min_line(r.a, r.sigma_min, r.decision_sigma_min, p);
     if (r.lost.cols() > 0)
       out +=
           "lost directions (task-space unit vectors the arm cannot move in here, but can "
           "elsewhere):\n" +
-          format_matrix(r.lost, s.names, labels("u", r.lost.cols(), info.rank + 1), p);
+          format_matrix(r.lost, s.names, labels("d", r.lost.cols()), p);
     out += "\n";
   }
 };

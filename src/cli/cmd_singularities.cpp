@@ -110,8 +110,8 @@ struct Check : StreamHooks {
     w.key("task").strings(s.rows);
     write_target(w, s.so.target);
     w.key("singular").value(r.singular).key("rank").value(r.rank).key("rank_max").value(s.rank_max);
-    w.key("tolerance").value(r.tolerance).key("sigma_min");
-    r.sigma_min ? w.value(*r.sigma_min) : w.null();
+    w.key("tolerance").value(r.tolerance);
+    write_sigma_min(w, rec.a, r.sigma_min, r.decision_sigma_min);
     w.key("singular_values").vector(r.singular_values);
     w.key("lost_directions").columns(r.lost_directions);
     w.key("null_motions").columns(r.null_motions);
@@ -124,9 +124,8 @@ struct Check : StreamHooks {
     out += std::string(r.singular ? "singular" : "not singular") + ": rank " +
            std::to_string(r.rank) + " of rank_max " + std::to_string(s.rank_max) + " (task " +
            s.task_text + ")\n";
-    out += "sigma_min (sigma_" + std::to_string(s.rank_max) +
-           "): " + (r.sigma_min ? table_number(*r.sigma_min, p) : std::string("none")) +
-           "   tolerance: " + table_number(r.tolerance, p) + "\n";
+    out += sigma_min_line(rec.a, r.sigma_min, r.decision_sigma_min, p);
+    out += "tolerance: " + small_number(r.tolerance, p) + " " + tolerance_note(rec.a) + "\n";
     if (r.lost_directions.cols()) {
       std::vector<std::string> cols;
       for (Eigen::Index i = 0; i < r.lost_directions.cols(); ++i)
@@ -217,7 +216,8 @@ std::string family_table(const Robot& robot, const SingularFamily& f, const std:
     for (int i : f.meets) meets.push_back(i + 1);
     std::string m;
     for (size_t i = 0; i < meets.size(); ++i) m += (i ? ", " : "") + std::to_string(meets[i]);
-    s += "  where families " + m + " meet\n";
+    s += std::string(meets.size() == 1 ? "  where it meets family " : "  where families ") + m +
+         (meets.size() == 1 ? "\n" : " meet\n");
   }
   if (f.depends_on.size() == 1) {
     Eigen::VectorXd v(static_cast<Eigen::Index>(f.values.size()));
@@ -284,8 +284,7 @@ void run_search(const SingularityCliOptions& o) {
     write_target(w, so.singularity.target);
     w.key("rank_max").value(r.rank_max);
     w.key("tolerance").value(r.tolerance);
-    if (!so.singularity.tol)
-      w.key("relative_tolerance").value(so.singularity.relative_tolerance);
+    if (!so.singularity.tol) w.key("relative_tolerance").value(so.singularity.relative_tolerance);
     w.key("seed").value(static_cast<unsigned long>(o.seed)).key("samples").value(o.samples);
     w.key("started").value(r.started);
     if (r.budget_exhausted) w.key("budget_exhausted").value(true);

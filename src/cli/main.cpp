@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "moro/number_text.hpp"
 #include "moro/robot_file.hpp"
 
 namespace {
@@ -36,28 +37,19 @@ std::string subcommand_problem(int argc, char** argv, const moro::cli::Registry&
   if (!first.empty() && first[0] == '-')
     return "unknown option '" + first + "' before the subcommand; expected a subcommand first (" +
            names + ")";
-  for (const auto& c : registry)
+  std::string nearest;
+  size_t best = 3;  // at most two edits away
+  for (const auto& c : registry) {
     if (c.app->check_name(first)) return "";
-  return "unknown subcommand '" + first + "'; expected one of " + names;
+    const size_t d = moro::edit_distance(first, c.app->get_name());
+    if (d < best) best = d, nearest = c.app->get_name();
+  }
+  return "unknown subcommand '" + first + "'" +
+         (nearest.empty() ? "" : " (did you mean " + nearest + "?)") + "; expected one of " + names;
 }
 }  // namespace
 
 namespace {
-// Levenshtein distance, for "did you mean" hints on misspelt options.
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 // What CLI11 would accept or misread among the subcommand's arguments, checked before it
 // parses them: an unknown option (with the nearest known one), and a flag given a value
@@ -88,7 +80,7 @@ void check_arguments(const CLI::App& sub, int argc, char** argv) {
         if (o->get_positional()) continue;
         const std::string known = o->get_name();
         // A prefix (--damp for --damping) is as near as a typo.
-        const size_t d = known.rfind(name, 0) == 0 ? 1 : edit_distance(name, known);
+        const size_t d = known.rfind(name, 0) == 0 ? 1 : moro::edit_distance(name, known);
         if (d < best_d) best_d = d, best = known;
       }
       const bool close = !best.empty() && best_d <= std::max<size_t>(2, name.size() / 3);

@@ -1,5 +1,6 @@
 #include "stream.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -101,6 +102,16 @@ class Validator {
 };
 }  // namespace
 
+namespace {
+// Whether the robot file is standard input itself: '-', /dev/stdin, or the same open file.
+bool reads_stdin(const std::string& path) {
+  if (path == "-") return true;
+  struct stat a, b;
+  return ::stat(path.c_str(), &a) == 0 && ::fstat(STDIN_FILENO, &b) == 0 && a.st_dev == b.st_dev &&
+         a.st_ino == b.st_ino;
+}
+}  // namespace
+
 void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
                     const std::function<void(const Input&)>& each) {
   const Validator validate(o, robot, keys);
@@ -137,10 +148,10 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
       out.flush();
       return;
     }
-    if (o.robot_path == "-")
-      throw UsageError(
-          "ROBOT '-' reads the robot file from stdin, so configurations cannot come "
-          "from there too: pass --q=Q");
+    if (reads_stdin(o.robot_path))
+      throw UsageError("ROBOT '" + o.robot_path +
+                       "' reads the robot file from stdin, so configurations cannot come from "
+                       "there too: pass --q=Q");
     if (isatty(STDIN_FILENO))
       throw UsageError(
           "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "

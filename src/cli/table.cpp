@@ -11,7 +11,9 @@ namespace moro::cli {
 std::string table_number(double v, int precision, double scale) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::abs(v) < 1e-14 * std::max(1.0, std::abs(scale))) v = 0;
+  // Round-off of an exact zero, relative to the largest entry shown with it (unit-free: a 1e-11 m
+  // arm's values are not zeros).
+  if (std::abs(v) < 1e-14 * std::abs(scale)) v = 0;
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*g", precision > 0 ? precision : 6, v + 0.0);
   return buf;

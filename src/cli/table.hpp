@@ -9,7 +9,7 @@ namespace moro::cli {
 
 // One number for a table: `precision` significant digits (default 6); round-off below 1e-14
 // of `scale` shows as 0 (JSON output keeps every digit).
-std::string table_number(double v, int precision, double scale = 1.0);
+std::string table_number(double v, int precision, double scale = 0.0);
 
 // A labelled matrix, right-aligned columns, ending with a newline. Empty row_labels or
 // col_labels leave that header out.

@@ -68,8 +68,34 @@ std::string analysis_preamble(const TaskAnalysis& a) {
            " (--tol, absolute, on the singular values of J)\n\n";
   s += "tolerance: " + small_number(a.tolerance(), 0) +
        " = 1e-10 * S, S = " + small_number(a.scale().reference, 0) + ", the task's scale";
-  if (a.decides_scaled()) s += " (decided on J with angular rows, prismatic columns times S)";
+  if (a.decides_scaled()) {
+    const bool rows = a.scale().mixed, cols = a.scale().prismatic_scaled;
+    s += std::string(" (decided on J with its ") + (rows ? "angular rows" : "") +
+         (rows && cols ? " and " : "") + (cols ? "prismatic columns" : "") + " times " +
+         small_number(a.scale().length, 0) + ")";
+  }
   return s + "; docs/analysis.md\n\n";
+}
+
+void write_sigma_min(JsonWriter& w, const TaskAnalysis& a, const std::optional<double>& sigma_min,
+                     const std::optional<double>& decision_sigma_min) {
+  w.key("sigma_min");
+  sigma_min ? w.value(*sigma_min) : w.null();
+  if (!a.decides_scaled()) return;
+  w.key("decision_sigma_min");
+  decision_sigma_min ? w.value(*decision_sigma_min) : w.null();
+}
+
+std::string sigma_min_line(const TaskAnalysis& a, const std::optional<double>& sigma_min,
+                           const std::optional<double>& decision_sigma_min, int p) {
+  auto shown = [&](const std::optional<double>& v) {
+    return v ? small_number(*v, p) : std::string("none");
+  };
+  std::string s =
+      "sigma_min (sigma_" + std::to_string(a.rank_max()) + " of J): " + shown(sigma_min);
+  if (a.decides_scaled())
+    s += "   of the scaled J, compared with the tolerance: " + shown(decision_sigma_min);
+  return s + "\n";
 }
 
 std::string tolerance_note(const TaskAnalysis& a) {

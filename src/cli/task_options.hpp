@@ -61,6 +61,13 @@ std::string rank_max_preamble(const RankMax& rm);
 // Once per run, at the top of a table: how rank_max was estimated and which tolerance decides
 // the rank (the default 1e-10 * S with S, or --tol).
 std::string analysis_preamble(const TaskAnalysis& a);
+// "sigma_min": sigma_r of J (r = rank_max, null if 0) and, where the rank is decided on the
+// scaled matrix, "decision_sigma_min" (the value compared with the tolerance).
+void write_sigma_min(JsonWriter& w, const TaskAnalysis& a, const std::optional<double>& sigma_min,
+                     const std::optional<double>& decision_sigma_min);
+// The same as a table line.
+std::string sigma_min_line(const TaskAnalysis& a, const std::optional<double>& sigma_min,
+                           const std::optional<double>& decision_sigma_min, int p);
 // "(given by --tol)" or "(default 1e-10 * S, see the first line)" after a table's tolerance.
 std::string tolerance_note(const TaskAnalysis& a);
 

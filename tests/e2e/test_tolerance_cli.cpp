@@ -126,3 +126,34 @@ TEST(ToleranceCli, UnitTraps) {
       moro::test::error_problems(run_cli({"fk", "-"}, "joints: [{type: r}]\n"), 2, {"'-'", "--q"}),
       "");
 }
+
+TEST(ToleranceCli, SigmaMinIsJsOwnAndTablesDoNotZeroSmallArms) {
+  // Full task of the Puma (mixed rows): sigma_min is J's rank_max-th singular value, and the
+  // scaled value the tolerance is compared with comes separately.
+  const json r = one(run_cli(
+      {"rank", moro::test::robot("puma560.yaml"), "--q=0.1,0.2,0.3,0.4,0.5,0.6", "--format=json"}));
+  EXPECT_EQ(r["sigma_min"], r["singular_values"][5]);
+  EXPECT_TRUE(r.contains("decision_sigma_min"));
+  // A 2R arm of 1e-11 m links at q2 = 1e-3: sigma2 = a^2 sin(q2) / sigma1 ~ 4.5e-15 is a real
+  // value next to sigma1 ~ 2.2e-11, not round-off: the table must not print it as 0.
+  const auto t = run_cli({"rank", planar_2r(1e-11), "--q=0.3,1e-3", "--task=vx,vy"});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto ls = moro::test::lines(t.out);
+  bool seen = false;
+  for (size_t i = 0; i + 1 < ls.size(); ++i)
+    if (ls[i].find("sigma1") != std::string::npos && ls[i].find("sigma2") != std::string::npos) {
+      seen = true;
+      EXPECT_EQ(ls[i + 1].find(" 0 "), std::string::npos) << ls[i + 1];
+      EXPECT_NE(ls[i + 1].find("e-15"), std::string::npos) << ls[i + 1];
+    }
+  EXPECT_TRUE(seen) << t.out;
+}
+
+TEST(ToleranceCli, RobotOnStdinAndMisspeltSubcommands) {
+  const std::string robot = "joints:\n  - {type: revolute, a: 1}\n";
+  EXPECT_EQ(
+      moro::test::error_problems(run_cli({"fk", "/dev/stdin"}, robot), 2, {"/dev/stdin", "--q"}),
+      "");
+  EXPECT_EQ(moro::test::error_problems(run_cli({"rnak", "x"}), 2, {"'rnak'", "did you mean rank?"}),
+            "");
+}

@@ -227,4 +227,21 @@ TEST(TolerancePolicy, PrismaticColumnsAreScaledToo) {
   }
 }
 
+TEST(TolerancePolicy, RankIsNotCappedOutsideTheSampledLimits) {
+  // Joint 2 locked by its limits [0, 0]: within them the 2R arm is stretched, rank_max 1 for
+  // vx,vy. Outside them (q2 = 1.5, computed as data) both directions are there: rank 2, and the
+  // null space is empty rather than a "null" vector that J moves (J N != 0).
+  std::vector<DHJoint> js(2);
+  js[0].a = js[1].a = 1;
+  js[1].limits = moro::Limits{0, 0};
+  TaskAnalysis a(Robot(js, "locked"), moro::parse_task("vx,vy"), Target::tool());
+  EXPECT_EQ(a.rank_max(), 1);
+  a.compute(Eigen::Vector2d(0, 1.5));
+  EXPECT_EQ(a.rank(), 2);
+  EXPECT_FALSE(a.singular());
+  EXPECT_EQ(a.null_space().basis.cols(), 0);
+  EXPECT_TRUE(a.condition().has_value());
+  EXPECT_NEAR(a.manipulability(), std::sin(1.5), 1e-12);  // a1 a2 |sin q2|
+}
+
 }  // namespace
