@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "e2e/run_cli.hpp"
+#include "markdown_anchor.hpp"
 
 namespace {
 
@@ -421,20 +422,6 @@ TEST(DocsCli, TerminalMessageIsWhatATerminalGets) {
   EXPECT_EQ(r.err, shown + "\n");
 }
 
-// GitHub's heading anchor: lower case, punctuation dropped, spaces to '-'.
-std::string anchor(const std::string& heading) {
-  std::string a;
-  for (unsigned char c : heading) {
-    if (c >= 'A' && c <= 'Z')
-      a += static_cast<char>(c - 'A' + 'a');
-    else if (c == ' ')
-      a += '-';
-    else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c >= 0x80)
-      a += static_cast<char>(c);
-  }
-  return a;
-}
-
 TEST(DocsCli, LinksPointToExistingFilesAndHeadings) {
   std::ifstream in(MORO_SOURCE_DIR "/docs/cli.md");
   std::stringstream ss;
@@ -450,7 +437,8 @@ TEST(DocsCli, LinksPointToExistingFilesAndHeadings) {
     if (!(*it)[2].matched) continue;
     std::set<std::string> anchors;
     for (std::string l; std::getline(target, l);)
-      if (l.rfind('#', 0) == 0) anchors.insert(anchor(l.substr(l.find_first_not_of('#') + 1)));
+      if (l.rfind('#', 0) == 0)
+        anchors.insert(moro::test::anchor(l.substr(l.find_first_not_of('#') + 1)));
     EXPECT_TRUE(anchors.count((*it)[2].str().substr(1)))
         << "docs/cli.md links to " << file << (*it)[2].str() << ", a heading that does not exist";
   }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "markdown_anchor.hpp"
 #include "moro/robot_file.hpp"
 
 namespace {
@@ -117,24 +118,11 @@ std::vector<std::pair<int, std::string>> prose_lines(const fs::path& md) {
   return out;
 }
 
-// GitHub's anchor of a heading: lower case, spaces to '-', punctuation dropped.
-std::string anchor(const std::string& heading) {
-  std::string a;
-  for (unsigned char c : heading) {
-    if (c >= 'A' && c <= 'Z')
-      a += static_cast<char>(c - 'A' + 'a');
-    else if (c == ' ')
-      a += '-';
-    else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c >= 0x80)
-      a += static_cast<char>(c);
-  }
-  return a;
-}
-
 std::set<std::string> anchors_of(const fs::path& md) {
   std::set<std::string> anchors;
   for (const auto& [number, l] : prose_lines(md))
-    if (l.rfind('#', 0) == 0) anchors.insert(anchor(l.substr(l.find_first_not_of('#') + 1)));
+    if (l.rfind('#', 0) == 0)
+      anchors.insert(moro::test::anchor(l.substr(l.find_first_not_of('#') + 1)));
   return anchors;
 }
 }  // namespace

@@ -12,6 +12,7 @@
 #include "moro/robot_file.hpp"
 #include "moro/singularities.hpp"
 #include "moro/task_analysis.hpp"
+#include "test_singularities_robots.hpp"
 
 namespace {
 using moro::DHJoint;
@@ -20,15 +21,7 @@ using moro::Target;
 using moro::Task;
 using moro::TaskAnalysis;
 
-Robot planar(std::vector<double> a) {
-  std::vector<DHJoint> js;
-  for (double x : a) {
-    DHJoint j;
-    j.a = x;
-    js.push_back(j);
-  }
-  return Robot(js, "planar");
-}
+using moro::test::planar;
 
 // The same arm in another length unit: every length times s.
 Robot scaled(const Robot& r, double s) {
