@@ -383,14 +383,20 @@ std::vector<Key> families_near(Evaluator& ev, const Landing& p, int rank, Groups
   std::vector<Key> meets;
   const std::vector<bool> all(static_cast<size_t>(ev.n()), true);
   std::mt19937_64 rng = stream(seed, 2, index);
+  Eigen::VectorXd unit(ev.n());
+  for (int j = 1; j <= ev.n(); ++j) unit(j - 1) = joint_scale(ev, j);
   for (int t = 0; t < 4 && !(budget.exhausted() && t > 0); ++t) {
     Landing near;
     near.q = p.q;
     for (int j = 1; j <= ev.n(); ++j)
       near.q(j - 1) =
-          ev.normalise(j, near.q(j - 1) + 0.05 * joint_scale(ev, j) * (2 * uniform01(rng) - 1));
+          ev.normalise(j, near.q(j - 1) + 0.01 * joint_scale(ev, j) * (2 * uniform01(rng) - 1));
+    const double stepped = (near.q - p.q).cwiseQuotient(unit).norm();
     project_scaled(ev, near.q, rank, all, budget);
     if (!on_singular_set(ev, near.q, rank) || ev.rank_at(near.q) != rank) continue;
+    // A family through p is found within about the step of it (the projection moves at most as
+    // far as p is); one that only passes nearby (q5 = 0 seen from q5 = 0.06) lands farther.
+    if ((near.q - p.q).cwiseQuotient(unit).norm() > 2.5 * stepped) continue;
     classify(ev, near, stream(seed, 3, index * 4 + static_cast<std::uint64_t>(t)), budget);
     const Key nk{near.rank, near.depends_on};
     if (std::find(meets.begin(), meets.end(), nk) == meets.end()) meets.push_back(nk);
@@ -480,6 +486,17 @@ SearchResult search_singularities(const Robot& robot, const SearchOptions& opts)
         p.q = q0;
         project_scaled(ev, p.q, r, all, budget);
         if (!on_singular_set(ev, p.q, r) || ev.rank_at(p.q) != r) continue;
+        // Near a stratum of lower rank sigma vanishes quadratically, so the projection can stop
+        // ~1e-8 rad short of it; exact multiples of pi/2 close by are where strata of real arms
+        // sit (q2 = q4 = q6 = 0 of the iiwa): take them where the rank stays r.
+        for (int j = 1; j <= ev.n(); ++j) {
+          if (!ev.robot().is_revolute(j)) continue;
+          const double x = p.q(j - 1), snapped = std::round(x / (M_PI / 2)) * (M_PI / 2);
+          if (x == snapped || std::abs(x - snapped) > 1e-5) continue;
+          Eigen::VectorXd qs = p.q;
+          qs(j - 1) = ev.normalise(j, snapped);
+          if (ev.rank_at(qs) == r && ev.level(qs, r) <= ev.level(p.q, r)) p.q = qs;
+        }
         classify(ev, p, stream(opts.seed, 5, index), budget);
         const Key key{p.rank, p.depends_on};
         // Meets: families of rank k near p (found again, not added to the families).

@@ -157,6 +157,35 @@ TEST(SingularitySearch, KukaIiwaIntersectionsCarryTheirRank) {
   expect_well_formed(iiwa, r, "kuka_iiwa");
 }
 
+TEST(SingularitySearch, StrataSitOnTheirSetAndMeetOnlyFamiliesThroughThem) {
+  // iiwa: with q2 = q4 = q6 = 0 axes 1, 3, 5 and 7 are collinear: rank 4 whatever q1, q3, q5,
+  // q7 (checked by SVD here), so that stratum depends on exactly q2, q4, q6.
+  const Robot iiwa = library_robot("kuka_iiwa.yaml");
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 5; ++i) {
+    Eigen::VectorXd q = moro::random_configuration(iiwa, rng);
+    q(1) = q(3) = q(5) = 0;
+    ASSERT_EQ(svd_rank(iiwa, q), 4);
+  }
+  const SearchResult r = search(iiwa, "full");
+  bool found = false;
+  for (const SingularFamily& f : r.intersections)
+    found = found || (f.rank == 4 && f.depends_on == std::vector<int>{2, 4, 6});
+  EXPECT_TRUE(found) << "no rank-4 stratum depending on q2, q4, q6";
+  // Puma, seed 3: the shoulder-elbow crossing (q2, q3) = (pi/2, atan2(-d4, a3)) meets the
+  // elbow and shoulder families, not the wrist (q5 = 0), which merely passes nearby an example.
+  moro::SearchOptions so;
+  so.samples = 1500;
+  so.seed = 3;
+  const Robot puma = library_robot("puma560.yaml");
+  const SearchResult p = moro::search_singularities(puma, so);
+  for (const SingularFamily& f : p.intersections) {
+    if (f.depends_on != std::vector<int>{2, 3}) continue;
+    for (int m : f.meets)
+      EXPECT_NE(p.families[static_cast<size_t>(m)].depends_on, std::vector<int>{5});
+  }
+}
+
 TEST(SingularitySearch, GeometryMostTellingFirstWithoutImpliedFacts) {
   // UR5 wrist, q5 in {0, pi}: axes 4 and 6 parallel (offset d5: not collinear); Puma wrist:
   // collinear, which implies parallel (not listed).
