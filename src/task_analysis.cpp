@@ -134,6 +134,8 @@ TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, Toleran
   scaled_ = (scale_.mixed || scale_.prismatic_scaled) && !policy_.tol;
   row_scale_ = row_scales(task_, scale_, scaled_);
   col_scale_ = col_scales(robot_, scale_, scaled_);
+  bound_ = row_scale_.maxCoeff() * col_scale_.maxCoeff();
+  inverse_bound_ = row_scale_.cwiseInverse().maxCoeff() * col_scale_.cwiseInverse().maxCoeff();
   tolerance_ = policy_.tol ? *policy_.tol : default_tol;
 }
 
@@ -155,45 +157,66 @@ void TaskAnalysis::compute_from(const Jacobian& J, Needs needs) {
   task_jacobian(J_, task_, Jt_);
   have_vectors_ = needs == Needs::Vectors;
   const int options = have_vectors_ ? Eigen::ComputeFullU | Eigen::ComputeFullV : 0;
-  if (scaled_) {
-    Jd_.noalias() = row_scale_.asDiagonal() * Jt_ * col_scale_.asDiagonal();
-    svd_.compute(Jd_, options);
-  } else {
-    svd_.compute(Jt_, options);
+  svd_plain_.compute(Jt_, options);
+  have_scaled_ = vectors_scaled_ = false;
+  const Eigen::VectorXd& sv = svd_plain_.singularValues();
+  if (!scaled_) {
+    rank_ = count_above(sv, tolerance_);
+    return;
   }
-  have_plain_ = false;
-  // Not capped at rank_max: under this tolerance round-off (~1e-16 S) never counts, and a
-  // configuration outside the sampled limits can genuinely exceed what they reach.
+  Jd_.noalias() = row_scale_.asDiagonal() * Jt_ * col_scale_.asDiagonal();
+  // sigma_i(D Jt C) lies in [sigma_i(Jt) / (|D^-1| |C^-1|), sigma_i(Jt) |D| |C|]: where every
+  // sigma of Jt is clearly above or below the tolerance by that margin, the decision on D Jt C
+  // is known without its SVD (the common case; the SVD of Jt is needed for its values anyway).
+  bool certain = true;
+  int above = 0;
+  for (Eigen::Index i = 0; i < sv.size() && certain; ++i) {
+    if (sv(i) > tolerance_ * inverse_bound_)
+      ++above;
+    else
+      certain = sv(i) * bound_ <= tolerance_;
+  }
+  if (certain) {
+    rank_ = above;
+    return;
+  }
+  svd_.compute(Jd_, options);
+  have_scaled_ = true;
+  vectors_scaled_ = have_vectors_;
   rank_ = count_above(svd_.singularValues(), tolerance_);
 }
 
-const Eigen::VectorXd& TaskAnalysis::singular_values() {
-  if (!scaled_) return svd_.singularValues();
-  if (!have_plain_) {
-    svd_plain_.compute(Jt_, 0);
-    have_plain_ = true;
-  }
+const Eigen::VectorXd& TaskAnalysis::singular_values() const {
   return svd_plain_.singularValues();
 }
 
-std::optional<double> TaskAnalysis::decision_sigma_min() const {
+const Eigen::VectorXd& TaskAnalysis::decision_values() {
+  if (!scaled_) return svd_plain_.singularValues();
+  if (!have_scaled_) {
+    svd_.compute(Jd_, 0);
+    have_scaled_ = true;
+  }
+  return svd_.singularValues();
+}
+
+std::optional<double> TaskAnalysis::decision_sigma_min() {
   if (rank_max() == 0) return std::nullopt;
   return decision_values()(rank_max() - 1);
 }
 
-std::optional<double> TaskAnalysis::sigma_min() {
+std::optional<double> TaskAnalysis::sigma_min() const {
   if (rank_max() == 0) return std::nullopt;
   return singular_values()(rank_max() - 1);
 }
 
-std::optional<double> TaskAnalysis::condition() {
+std::optional<double> TaskAnalysis::condition() const {
   const int k = std::min(m(), n());
   const Eigen::VectorXd& sv = singular_values();
   if (!full_rank() || k == 0 || !(sv(k - 1) > 0)) return std::nullopt;
   return sv(0) / sv(k - 1);
 }
 
-double TaskAnalysis::manipulability() {
+double TaskAnalysis::manipulability() const {
   if (m() > n() || rank_ < m()) return 0;
   const Eigen::VectorXd& sv = singular_values();
   double prod = 1;
@@ -201,7 +224,7 @@ double TaskAnalysis::manipulability() {
   return prod;
 }
 
-RankInfo TaskAnalysis::info() {
+RankInfo TaskAnalysis::info() const {
   RankInfo r;
   r.singular_values = singular_values();
   r.tolerance = tolerance_;
@@ -231,7 +254,9 @@ Eigen::MatrixXd TaskAnalysis::lost_directions() {
   if (!have_vectors_) throw std::logic_error("lost_directions() needs compute(q, Needs::Vectors)");
   const int mm = m(), r = rank_max();
   if (rank_ >= r) return Eigen::MatrixXd(mm, 0);
-  Eigen::MatrixXd Ns = orthonormal_image(row_scale_, svd_.matrixU().rightCols(mm - rank_));
+  Eigen::MatrixXd Ns =
+      vectors_scaled_ ? orthonormal_image(row_scale_, svd_.matrixU().rightCols(mm - rank_))
+                      : Eigen::MatrixXd(svd_plain_.matrixU().rightCols(mm - rank_));
   if (r < mm && have_q_) {
     // Directions no configuration reaches are not lost here: remove the left null space of a
     // regular configuration close by. Steps are relative to each joint's range (radians for
@@ -275,8 +300,9 @@ NullSpace TaskAnalysis::null_space() const {
   NullSpace ns;
   ns.rank = rank_;
   // null(Jt) = C null(D Jt C), orthonormalised in the joint space of Jt.
-  ns.basis = scaled_ ? orthonormal_image(col_scale_, svd_.matrixV().rightCols(n() - rank_))
-                     : Eigen::MatrixXd(svd_.matrixV().rightCols(n() - rank_));
+  ns.basis = vectors_scaled_
+                 ? orthonormal_image(col_scale_, svd_.matrixV().rightCols(n() - rank_))
+                 : Eigen::MatrixXd(svd_plain_.matrixV().rightCols(n() - rank_));
   fix_signs(ns.basis);
   if (ns.basis.cols() > 0 && m() > 0) {
     const Eigen::MatrixXd JN = Jt_ * ns.basis;

@@ -1,10 +1,11 @@
 // The task analysis: one definition of rank and singularity for a task Jacobian, one tolerance
 // policy, one code path (docs/analysis.md, docs/theory.md). Built once per robot, task and target
 // (it samples the arm for rank_max and for the task's scale); compute(q) then does one forward
-// pass and one SVD of the decision matrix, and rank, lost directions and the null space are
-// queries on that SVD. J's own singular values (condition, manipulability) are that SVD's too,
-// unless the task or the arm mixes units (D or C != I): then a values-only SVD of Jt is added
-// on first use. Used by rank, nullspace, velocity-ik and singularities.
+// pass and one SVD of the task Jacobian, and rank, sigma_min, condition, lost directions and the
+// null space are queries on it. Where the task or the arm mixes units the rank is decided on
+// D Jt C (see TaskScale); that SVD is only computed where the one of Jt cannot settle the decision
+// (within a factor |D||C| |D^-1||C^-1| of the tolerance, i.e. right next to a singularity).
+// Used by rank, nullspace, velocity-ik and singularities.
 #pragma once
 
 #include <Eigen/Core>
@@ -82,9 +83,10 @@ class TaskAnalysis {
   // The m x n matrix the rank is decided on: D Jt C, or Jt itself when not scaled.
   const Eigen::MatrixXd& decision_matrix() const { return scaled_ ? Jd_ : Jt_; }
   // The singular values of Jt, descending, min(m, n) (those docs/cli.md reports, as numpy gives).
-  const Eigen::VectorXd& singular_values();
-  // The values the rank is decided on: those of D Jt C (== singular_values() unless scaled).
-  const Eigen::VectorXd& decision_values() const { return svd_.singularValues(); }
+  const Eigen::VectorXd& singular_values() const;
+  // The values the rank is decided on: those of D Jt C (== singular_values() unless scaled;
+  // their SVD is computed on first use where compute() could decide without it).
+  const Eigen::VectorXd& decision_values();
   // The number of decision values above the tolerance. Not capped at rank_max: outside the
   // sampled limits a configuration can exceed it (it is then not singular).
   int rank() const { return rank_; }
@@ -92,16 +94,16 @@ class TaskAnalysis {
   bool full_rank() const { return rank_ == std::min(m(), n()); }
   // sigma_{rank_max} of Jt (how far, in the 2-norm, Jt is from losing a direction); none when
   // rank_max = 0.
-  std::optional<double> sigma_min();
+  std::optional<double> sigma_min() const;
   // sigma_{rank_max} of the decision matrix: the value compared with tolerance() (== sigma_min()
   // unless decides_scaled()).
-  std::optional<double> decision_sigma_min() const;
+  std::optional<double> decision_sigma_min();
   // sigma_max / sigma_min(m, n) of Jt; none where rank < min(m, n) (infinite).
-  std::optional<double> condition();
+  std::optional<double> condition() const;
   // sqrt(det(Jt Jt^T)) = the product of the m singular values; 0 where m > n or rank < m.
-  double manipulability();
+  double manipulability() const;
   // The classic rank record (singular values of Jt, tolerance, rank, condition, ...).
-  RankInfo info();
+  RankInfo info() const;
 
   // Needs::Vectors only. Unit task-space directions (m x (rank_max - rank), orthonormal, rows as
   // the task) the arm cannot move along here but can at generic configurations. After
@@ -125,7 +127,10 @@ class TaskAnalysis {
   Jacobian J_;
   Eigen::MatrixXd Jt_, Jd_;  // task Jacobian and the decision matrix D Jt
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_, svd_plain_;
-  bool have_plain_ = false, have_vectors_ = false;
+  bool have_vectors_ = false;
+  bool have_scaled_ = false;     // svd_ (of D Jt C) is of the current configuration
+  bool vectors_scaled_ = false;  // the singular vectors to use are svd_'s (else svd_plain_'s)
+  double bound_ = 1, inverse_bound_ = 1;  // |D| |C| and |D^-1| |C^-1|
   int rank_ = 0;
   Eigen::VectorXd q_;
   bool have_q_ = false;

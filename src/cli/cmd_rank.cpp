@@ -96,7 +96,6 @@ struct RankCmd : StreamHooks {
     r.a.compute(in.q, lost ? TaskAnalysis::Needs::Vectors : TaskAnalysis::Needs::Values);
     r.info = r.a.info();
     r.sigma_min = r.a.sigma_min();
-    r.decision_sigma_min = r.a.decision_sigma_min();
     if (lost) r.lost = r.a.lost_directions();
   }
 

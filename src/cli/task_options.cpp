@@ -81,7 +81,7 @@ void write_sigma_min(JsonWriter& w, const TaskAnalysis& a, const std::optional<d
                      const std::optional<double>& decision_sigma_min) {
   w.key("sigma_min");
   sigma_min ? w.value(*sigma_min) : w.null();
-  if (!a.decides_scaled()) return;
+  if (!a.decides_scaled() || !decision_sigma_min) return;
   w.key("decision_sigma_min");
   decision_sigma_min ? w.value(*decision_sigma_min) : w.null();
 }
@@ -93,7 +93,7 @@ std::string sigma_min_line(const TaskAnalysis& a, const std::optional<double>& s
   };
   std::string s =
       "sigma_min (sigma_" + std::to_string(a.rank_max()) + " of J): " + shown(sigma_min);
-  if (a.decides_scaled())
+  if (a.decides_scaled() && decision_sigma_min)
     s += "   of the scaled J, compared with the tolerance: " + shown(decision_sigma_min);
   return s + "\n";
 }

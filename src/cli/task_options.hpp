@@ -62,7 +62,8 @@ std::string rank_max_preamble(const RankMax& rm);
 // the rank (the default 1e-10 * S with S, or --tol).
 std::string analysis_preamble(const TaskAnalysis& a);
 // "sigma_min": sigma_r of J (r = rank_max, null if 0) and, where the rank is decided on the
-// scaled matrix, "decision_sigma_min" (the value compared with the tolerance).
+// scaled matrix and decision_sigma_min is given, "decision_sigma_min" (the value compared with
+// the tolerance; singularities only, rank keeps its one SVD).
 void write_sigma_min(JsonWriter& w, const TaskAnalysis& a, const std::optional<double>& sigma_min,
                      const std::optional<double>& decision_sigma_min);
 // The same as a table line.

@@ -133,7 +133,11 @@ TEST(ToleranceCli, SigmaMinIsJsOwnAndTablesDoNotZeroSmallArms) {
   const json r = one(run_cli(
       {"rank", moro::test::robot("puma560.yaml"), "--q=0.1,0.2,0.3,0.4,0.5,0.6", "--format=json"}));
   EXPECT_EQ(r["sigma_min"], r["singular_values"][5]);
-  EXPECT_TRUE(r.contains("decision_sigma_min"));
+  EXPECT_FALSE(r.contains("decision_sigma_min"));  // rank keeps to one SVD
+  const json c = one(run_cli({"singularities", moro::test::robot("puma560.yaml"),
+                              "--q=0.1,0.2,0.3,0.4,0.5,0.6", "--format=json"}));
+  EXPECT_EQ(c["sigma_min"], r["sigma_min"]);
+  EXPECT_GT(c["decision_sigma_min"].get<double>(), c["tolerance"].get<double>());
   // A 2R arm of 1e-11 m links at q2 = 1e-3: sigma2 = a^2 sin(q2) / sigma1 ~ 4.5e-15 is a real
   // value next to sigma1 ~ 2.2e-11, not round-off: the table must not print it as 0.
   const auto t = run_cli({"rank", planar_2r(1e-11), "--q=0.3,1e-3", "--task=vx,vy"});

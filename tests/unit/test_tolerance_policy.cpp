@@ -237,4 +237,31 @@ TEST(TolerancePolicy, RankIsNotCappedOutsideTheSampledLimits) {
   EXPECT_NEAR(a.manipulability(), std::sin(1.5), 1e-12);  // a1 a2 |sin q2|
 }
 
+TEST(TolerancePolicy, DecisionWithoutTheScaledSvdIsTheScaledOne) {
+  // compute() skips the SVD of D J C where J's own singular values settle the decision; over
+  // mixed arms and tasks, generic and near-singular configurations, the rank must be what the
+  // SVD of D J C (computed here from the decision matrix) gives.
+  const Robot arms[] = {moro::load_robot(MORO_SOURCE_DIR "/robots/puma560.yaml"),
+                        moro::load_robot(MORO_SOURCE_DIR "/robots/stanford_arm.yaml"),
+                        moro::load_robot(MORO_SOURCE_DIR "/robots/cylindrical_rpp.yaml"),
+                        scaled(moro::load_robot(MORO_SOURCE_DIR "/robots/ur5.yaml"), 1e-6)};
+  std::mt19937_64 rng(11);
+  int checked = 0;
+  for (const Robot& arm : arms)
+    for (const char* task : {"full", "position", "wz,vx,vy"}) {
+      TaskAnalysis a(arm, moro::parse_task(task), Target::tool());
+      for (int i = 0; i < 40; ++i) {
+        Eigen::VectorXd q = moro::random_configuration(arm, rng);
+        if (i % 2) q(arm.dof() - 2) = i % 4 == 1 ? 0.0 : 1e-9 * (i % 7);  // near a wrist set
+        a.compute(q);
+        const int rank = a.rank();
+        const Eigen::VectorXd sd =
+            Eigen::JacobiSVD<Eigen::MatrixXd>(a.decision_matrix()).singularValues();
+        EXPECT_EQ(rank, (sd.array() > a.tolerance()).count()) << arm.name() << " " << task;
+        ++checked;
+      }
+    }
+  EXPECT_EQ(checked, 4 * 3 * 40);
+}
+
 }  // namespace
