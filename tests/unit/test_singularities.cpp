@@ -99,9 +99,11 @@ TEST(SingularitySearch, FamiliesStableAcrossSeedsAndSampleCounts) {
     const Robot robot = library_robot(file);
     const FamilyKeys reference = keys(search(robot, "full", 200, 1));
     EXPECT_FALSE(reference.empty()) << file;
-    for (std::uint64_t seed = 1; seed <= 12; ++seed)
+    // Kept cheap (it runs under the sanitizers too): 6 seeds at 50 starts, 2 more at 200 (seed 1
+    // at 200 is the reference).
+    for (std::uint64_t seed = 1; seed <= 6; ++seed)
       for (int samples : {50, 200}) {
-        if (samples == 200 && seed > 4) continue;  // kept cheap: 4 seeds at 200
+        if (samples == 200 && (seed == 1 || seed > 3)) continue;
         const std::string what =
             file + " seed " + std::to_string(seed) + " samples " + std::to_string(samples);
         const SearchResult r = search(robot, "full", samples, seed);
