@@ -10,6 +10,7 @@ namespace moro::cli {
 void add_fk(CLI::App& app, Registry& registry);
 void add_jacobian(CLI::App& app, Registry& registry);
 void add_point_jacobian(CLI::App& app, Registry& registry);
+void add_jacobian_dot(CLI::App& app, Registry& registry);
 void add_rank(CLI::App& app, Registry& registry);
 void add_nullspace(CLI::App& app, Registry& registry);
 void add_velocity(CLI::App& app, Registry& registry);

@@ -161,9 +161,13 @@ std::string parse_line(const char* begin, const char* end, const Grammar& g, Par
   out.q.clear();
   out.qd.reset();
   out.v.reset();
+  out.object = false;
   while (begin < end && is_blank(*begin)) ++begin;
   while (end > begin && is_blank(end[-1])) --end;
-  if (begin < end && *begin == '{') return parse_object(begin, end, g, out);
+  if (begin < end && *begin == '{') {
+    out.object = true;
+    return parse_object(begin, end, g, out);
+  }
   if (begin < end && *begin == '[') {
     if (end[-1] != ']') return "expected a JSON array ending in ']'";
     return parse_fields(begin + 1, end - 1, g, out.q, true);

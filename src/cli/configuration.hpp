@@ -30,6 +30,7 @@ struct Grammar {
 struct ParsedLine {
   std::vector<double> q;
   std::optional<std::vector<double>> qd, v;
+  bool object = false;  // the line was a JSON object
 };
 
 // Parses [begin, end) into out (cleared first). Returns an empty string on success, else what is

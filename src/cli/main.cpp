@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
   add_fk(app, registry);
   add_jacobian(app, registry);
   add_point_jacobian(app, registry);
+  add_jacobian_dot(app, registry);
   add_rank(app, registry);
   add_nullspace(app, registry);
   add_velocity(app, registry);

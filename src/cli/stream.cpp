@@ -35,17 +35,30 @@ class Validator {
 
   void operator()(const ParsedLine& p, Input& in) const {
     const int n = robot_.dof();
-    if (static_cast<int>(p.q.size()) != n)
-      throw ConfigError(in.where() + ": expected " + std::to_string(n) + " joint values" +
+    const int count = static_cast<int>(p.q.size());
+    // InputKeys::qd_after_q: a plain stdin line of 2n numbers is q then qd.
+    const bool pair = keys_.qd_after_q && in.line && !p.object;
+    const bool split = pair && count == 2 * n;
+    if (!split && (count != n || (pair && !keys_.qd_option)))
+      throw ConfigError(in.where() + ": expected " +
+                        (pair ? std::to_string(2 * n) + " numbers (" + std::to_string(n) +
+                                    " joint values, then " + std::to_string(n) + " joint rates" +
+                                    (keys_.qd_option ? "; or " + std::to_string(n) + " with --qd"
+                                                     : std::string()) +
+                                    ")"
+                              : std::to_string(n) + " joint values") +
                         (in.line ? std::string() : " for " + o_.robot_path) + ", got " +
-                        std::to_string(p.q.size()));
+                        std::to_string(count));
     for (int i = 0; i < n; ++i)
       if (std::abs(p.q[static_cast<size_t>(i)]) > kMaxMagnitude)
         throw ConfigError(in.where() + ": expected joint values of magnitude <= 1e100, got q" +
                           std::to_string(i + 1) + " = " + number_text(p.q[static_cast<size_t>(i)]));
     in.given = Eigen::Map<const Eigen::VectorXd>(p.q.data(), n);
     in.q = in.given.cwiseProduct(unit_);
-    rates(p.qd, keys_.qd_size, keys_.qd_option, "qd", "joint rates", in, in.qd);
+    if (split)
+      tail_rates(p.q, n, in);
+    else
+      rates(p.qd, keys_.qd_size, keys_.qd_option, "qd", "joint rates", in, in.qd);
     rates(p.v, keys_.v_size, keys_.v_option, "v", "task velocity values", in, in.v);
     limits(in);
   }
@@ -72,6 +85,17 @@ class Validator {
         throw ConfigError(at() + ": expected \"" + key + "\" values of magnitude <= 1e100, got " +
                           number_text((*given)[i]) + " at position " + std::to_string(i + 1));
     out = Eigen::Map<const Eigen::VectorXd>(given->data(), size);
+  }
+
+  // The n joint rates after the n joint values of a plain line.
+  void tail_rates(const std::vector<double>& values, int n, Input& in) const {
+    for (int i = n; i < 2 * n; ++i)
+      if (std::abs(values[static_cast<size_t>(i)]) > kMaxMagnitude)
+        throw ConfigError(in.where() + ": expected joint rates of magnitude <= 1e100, got qd" +
+                          std::to_string(i - n + 1) + " = " +
+                          number_text(values[static_cast<size_t>(i)]));
+    if (!in.qd || in.qd->size() != n) in.qd.emplace(n);  // reused from record to record
+    *in.qd = Eigen::Map<const Eigen::VectorXd>(values.data() + n, n);
   }
 
   // Outside: beyond a limit by more than 1e-12 * max(1, |limit|) (radians / length).

@@ -63,6 +63,8 @@ struct InputKeys {
   // The option gives a value for records without one; else such a record is an error.
   bool qd_option = false;
   bool v_option = false;
+  // A stdin line of 2n numbers (not a JSON object) is q then qd (qd_size n), jacobian-dot.
+  bool qd_after_q = false;
 };
 
 struct StreamHooks {
