@@ -4,6 +4,7 @@
 # maximum resident set size (GNU time -v). The input is generated deterministically (seeded).
 # Usage: scripts/bench_stream.sh [MORO_CLI [ROBOT]]
 #   env: COUNTS="100000 1000000"  COMMANDS="jacobian rank fk"  FORMAT=json  SEED=1
+#        VALUES_PER_JOINT=2 (lines of q then qd, for jacobian-dot)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cli=${1:-build-bench/moro-cli}
@@ -12,17 +13,20 @@ counts=${COUNTS:-"100000 1000000"}
 commands=${COMMANDS:-"jacobian rank fk"}
 format=${FORMAT:-json}
 seed=${SEED:-1}
+per_joint=${VALUES_PER_JOINT:-1}
 [[ -x /usr/bin/time ]] || { echo "needs GNU time: apt-get install -y time" >&2; exit 2; }
 [[ -x $cli ]] || { echo "no executable $cli (build with cmake --build build-bench)" >&2; exit 2; }
 dof=$(grep -c 'type:' "$robot")
 work=${TMPDIR:-/tmp}/moro-bench-stream
 mkdir -p "$work"
 
-# N lines of dof joint values uniform in [-pi, pi), 17 significant digits (round-trip text).
+# N lines of dof * VALUES_PER_JOINT values (joint values, then rates) uniform in [-pi, pi), 17
+# significant digits (round-trip text).
 gen() {
-  local n=$1 file="$work/q-$dof-$1-$seed.txt"
+  local n=$1 values=$((dof * per_joint))
+  local file="$work/q-$values-$1-$seed.txt"
   if [[ ! -s $file ]]; then
-    python3 - "$n" "$dof" "$seed" >"$file" <<'PY'
+    python3 - "$n" "$values" "$seed" >"$file" <<'PY'
 import math, random, sys
 n, dof, seed = int(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
 rng = random.Random(seed)
