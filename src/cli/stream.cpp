@@ -40,13 +40,7 @@ class Validator {
     const bool pair = keys_.qd_after_q && in.line && !p.object;
     const bool split = pair && count == 2 * n;
     if (!split && (count != n || (pair && !keys_.qd_option)))
-      throw ConfigError(in.where() + ": expected " +
-                        (pair ? std::to_string(2 * n) + " numbers (" + std::to_string(n) +
-                                    " joint values, then " + std::to_string(n) + " joint rates" +
-                                    (keys_.qd_option ? "; or " + std::to_string(n) + " with --qd"
-                                                     : std::string()) +
-                                    ")"
-                              : std::to_string(n) + " joint values") +
+      throw ConfigError(in.where() + ": expected " + expected_values(pair) +
                         (in.line ? std::string() : " for " + o_.robot_path) + ", got " +
                         std::to_string(count));
     for (int i = 0; i < n; ++i)
@@ -85,6 +79,15 @@ class Validator {
         throw ConfigError(at() + ": expected \"" + key + "\" values of magnitude <= 1e100, got " +
                           number_text((*given)[i]) + " at position " + std::to_string(i + 1));
     out = Eigen::Map<const Eigen::VectorXd>(given->data(), size);
+  }
+
+  // "2 joint values", or for a line that may hold q then qd "4 numbers (2 joint values, then 2
+  // joint rates; or 2 with --qd)".
+  std::string expected_values(bool pair) const {
+    const std::string n = std::to_string(robot_.dof());
+    if (!pair) return n + " joint values";
+    return std::to_string(2 * robot_.dof()) + " numbers (" + n + " joint values, then " + n +
+           " joint rates" + (keys_.qd_option ? "; or " + n + " with --qd)" : ")");
   }
 
   // The n joint rates after the n joint values of a plain line.

@@ -49,7 +49,8 @@ namespace moro::cli {
 struct Input {
   Eigen::VectorXd given;                 // as given (degrees with --deg)
   Eigen::VectorXd q;                     // radians / length units
-  std::optional<Eigen::VectorXd> qd, v;  // from a JSON line {"q":..., "qd"/"v": ...}, as given
+  std::optional<Eigen::VectorXd> qd, v;  // from a JSON line {"q":..., "qd"/"v": ...} (or the
+                                         // 2n-number line, qd_after_q), as given
   long line = 0;                         // stdin line number, 0 for --q
   std::vector<int> outside_limits;       // 1-based joints outside the robot's limits
   // "stdin:LINE" or "--q", for messages.
