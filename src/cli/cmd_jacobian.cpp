@@ -1,31 +1,45 @@
 // moro-cli jacobian: the 6 x n geometric Jacobian of the tool origin.
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "jacobian_at.hpp"
 #include "json_writer.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
+#include "orientation_options.hpp"
 #include "table.hpp"
 
 namespace moro::cli {
 
 namespace {
 struct JacobianCmd : StreamHooks {
-  using Record = JacobianAt;
+  struct Record : JacobianAt {
+    AnalyticalAt an;  // --orientation
+    explicit Record(const Robot& robot) : JacobianAt(robot), an(robot) {}
+  };
   explicit JacobianCmd(Robot r) : robot(std::move(r)) {}
   Robot robot;
   int p = 0;
+  std::optional<Orientation> orientation;
 
-  Record make_record() const { return JacobianAt(robot); }
+  Record make_record() const { return Record(robot); }
 
-  void compute(const Input& in, Record& r) const { r.compute(robot, Target::tool(), in.q); }
+  void compute(const Input& in, Record& r) const {
+    r.compute(robot, Target::tool(), in.q);
+    if (orientation) r.an.compute(robot, r.f, *orientation);
+  }
 
-  void write_json(const Input&, const Record& r, JsonWriter& w) const { w.key("J").matrix(r.J); }
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    w.key("J").matrix(r.J);
+    if (orientation) write_orientation_json(w, *orientation, r.an.a, true);
+  }
 
   void write_table(const Input&, const Record& r, std::string& s) const {
     s += "J (tool origin, world axes):\n" +
-         format_matrix(r.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
+         format_matrix(r.J, row_labels(), joint_labels(robot.dof()), p);
+    if (orientation) s += orientation_table(*orientation, r.an.a, robot.dof(), p, true);
+    s += "\n";
   }
 };
 }  // namespace
@@ -35,16 +49,22 @@ void add_jacobian(CLI::App& app, Registry& registry) {
   CLI::App* sub = app.add_subcommand(
       "jacobian", "geometric Jacobian of the tool origin (6 x n, rows vx..wz, world axes)");
   add_common_options(sub, *o);
+  auto orient = std::make_shared<OrientationOptions>();
+  add_orientation_option(sub, *orient, "adds phi and J_A = [I 0; 0 E(phi)^-1] J");
   sub->footer(
       "J maps joint rates to [v; w]: v the velocity of the tool origin, w the angular velocity of\n"
-      "the last link, both in world axes (frame {0} when the file has no base).\n\n"
+      "the last link, both in world axes (frame {0} when the file has no base).\n"
+      "--orientation adds the analytical Jacobian J_A: [v; dphi/dt] = J_A qd, or J_A null with\n"
+      "representation_singular where E(phi) is singular (e.g. rpy at pitch +-pi/2).\n\n"
       "Examples:\n"
       "  moro-cli jacobian robots/puma560.yaml --q=0,0.5,-0.3,0,0.4,0\n"
       "  moro-cli jacobian robots/planar_2r.yaml --q=0,90 --deg\n"
-      "  moro-cli jacobian robots/ur5.yaml --format=json < configurations.txt");
-  registry.push_back({sub, [o]() {
+      "  moro-cli jacobian robots/ur5.yaml --format=json < configurations.txt\n"
+      "  moro-cli jacobian robots/puma560.yaml --q=0,0.5,-0.3,0,0.4,0 --orientation=rpy");
+  registry.push_back({sub, [o, orient]() {
                         JacobianCmd cmd(load(*o));
                         cmd.p = o->precision;
+                        cmd.orientation = resolve_orientation(*orient, Target::tool());
                         run_stream(*o, cmd.robot, cmd);
                       }});
 }

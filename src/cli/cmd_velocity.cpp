@@ -1,5 +1,6 @@
 // moro-cli velocity: the task velocity J qd of the tool origin or of a point for a joint velocity.
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "errors.hpp"
@@ -7,6 +8,7 @@
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/velocity.hpp"
+#include "orientation_options.hpp"
 #include "table.hpp"
 #include "task_options.hpp"
 
@@ -15,6 +17,7 @@ namespace moro::cli {
 namespace {
 struct VelocityOptions : AnalysisOptions {
   std::string qd;
+  OrientationOptions orientation;
 };
 
 struct Velocity : StreamHooks {
@@ -23,6 +26,7 @@ struct Velocity : StreamHooks {
     const Eigen::VectorXd* qd_given = nullptr;  // the record's "qd", else --qd
     Eigen::VectorXd v;
     Eigen::Vector3d position;
+    AnalyticalAt an;  // --orientation: v = J_A qd (v empty at a representation singularity)
   };
   Robot robot;
   Target t;
@@ -32,6 +36,7 @@ struct Velocity : StreamHooks {
   std::vector<std::string> names;
   bool deg = false;
   int p = 0;
+  std::optional<Orientation> orientation;
 
   // Setup: everything per run.
   Velocity(const VelocityOptions& o, Robot r)
@@ -43,6 +48,7 @@ struct Velocity : StreamHooks {
         deg(o.common.deg),
         p(o.common.precision) {
     if (!o.qd.empty()) qd_option = parse_vector_option(o.qd, "--qd", robot.dof(), "joint rates");
+    orientation = resolve_orientation(o.orientation, t);
     if (!qd_option && !o.common.q.empty())
       throw UsageError("--qd: expected joint rates with --q (per-record \"qd\" only on stdin)");
   }
@@ -55,25 +61,44 @@ struct Velocity : StreamHooks {
   }
 
   Record make_record() const {
-    return {TaskJacobian(robot, task), nullptr, Eigen::VectorXd(), Eigen::Vector3d::Zero()};
+    return {TaskJacobian(robot, task), nullptr, Eigen::VectorXd(), Eigen::Vector3d::Zero(),
+            AnalyticalAt(robot)};
   }
 
   void compute(const Input& in, Record& r) const {
     r.tj.compute(robot, t, task, in.q);
     r.qd_given = in.qd ? &*in.qd : &*qd_option;
-    r.v = task_velocity(r.tj.Jt, r.qd_given->cwiseProduct(unit));
+    if (orientation) r.an.compute(robot, r.tj.f, *orientation);
+    if (orientation && !r.an.task_rows(task, r.tj.Jt))
+      r.v.resize(0);
+    else
+      r.v = task_velocity(r.tj.Jt, r.qd_given->cwiseProduct(unit));
     r.position = target_position(r.tj.f, t);
   }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
     w.key("qd").vector(*r.qd_given).key("task").strings(names);
     write_target(w, t);
-    w.key("position").vector(r.position).key("v").vector(r.v);
+    w.key("position").vector(r.position);
+    if (orientation) write_orientation_json(w, *orientation, r.an.a, false);
+    w.key("v");
+    r.v.size() ? w.vector(r.v) : w.null();
   }
 
   void write_table(const Input&, const Record& r, std::string& s) const {
+    if (orientation) return orientation_write_table(r, s);
     s += "velocity of the " + describe_target(t, p) + " for qd = " + format_vector(*r.qd_given, p) +
          (deg ? " (deg/s)" : "") + ", world axes:\n" + format_matrix(r.v, names, {}, p) + "\n";
+  }
+
+  // --orientation: phi, then v with rows dphi1..dphi3 for wx..wz, or why there is none.
+  void orientation_write_table(const Record& r, std::string& s) const {
+    s += "velocity of the tool origin for qd = " + format_vector(*r.qd_given, p) +
+         (deg ? " (deg/s)" : "") + ", v = J_A qd:\n" +
+         orientation_table(*orientation, r.an.a, 0, p, false) +
+         (r.v.size() ? format_matrix(r.v, rate_row_names(task), {}, p)
+                     : "v: none, " + representation_singular_note(*orientation) + "\n") +
+         "\n";
   }
 };
 }  // namespace
@@ -87,10 +112,14 @@ void add_velocity(CLI::App& app, Registry& registry) {
                   "joint velocity, n comma-separated rates (rad/s revolute, length/s prismatic; "
                   "deg/s with --deg); the same for every configuration, unless a stdin line "
                   "{\"q\": [...], \"qd\": [...]} gives its own");
+  add_orientation_option(sub, o->orientation,
+                         "v = J_A qd: rows wx,wy,wz become the rates dphi1..dphi3 (tool only)");
   sub->footer(
       "v (vx,vy,vz) is the velocity of the tool origin or of the point, w (wx,wy,wz) the angular\n"
       "velocity of its link, in world axes; --task picks and orders the rows. On stdin a line\n"
-      "{\"q\": [...], \"qd\": [...]} carries its own joint rates (then --qd is optional).\n\n"
+      "{\"q\": [...], \"qd\": [...]} carries its own joint rates (then --qd is optional).\n"
+      "With --orientation the rows wx,wy,wz are the rates of phi (v = J_A qd); where E(phi) is\n"
+      "singular the record has representation_singular true and v null (exit 0).\n\n"
       "Examples:\n"
       "  moro-cli velocity robots/planar_2r.yaml --q=0,pi/2 --qd=1,0 --task=vx,vy\n"
       "  moro-cli velocity robots/puma560.yaml --q=0,0,0,0,0,0 --qd=0,1,0,0,0,0 --format=json\n"

@@ -1,6 +1,7 @@
 // moro-cli velocity-ik: joint velocity for a desired task velocity, by thresholded pseudo-inverse
 // or damped least squares, optionally clipped to joint-rate limits.
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "configuration.hpp"
@@ -10,6 +11,7 @@
 #include "moro/jacobian.hpp"
 #include "moro/robot_file.hpp"
 #include "moro/velocity.hpp"
+#include "orientation_options.hpp"
 #include "table.hpp"
 #include "task_options.hpp"
 
@@ -23,6 +25,7 @@ struct IkOptions : AnalysisOptions {
   std::string limits;
   std::string residual_tol = "1e-9";
   bool fail_if_unreachable = false;
+  OrientationOptions orientation;
 };
 
 double number(const std::string& text, const std::string& option) {
@@ -91,6 +94,7 @@ struct IkSetup {
   const char* method = "";
   bool deg = false;
   int p = 0;
+  std::optional<Orientation> orientation;  // solve J_A qd = v (rows wx,wy,wz: rates of phi)
 };
 
 IkSetup setup_velocity_ik(const IkOptions& o) {
@@ -98,6 +102,7 @@ IkSetup setup_velocity_ik(const IkOptions& o) {
   IkSetup s{std::move(robot), {}, {}, {}, {}, {}, {}, {}, "", o.common.deg, o.common.precision};
   s.t = resolve_target(s.robot, o.target, false);
   s.task = resolve_task(o.task);
+  s.orientation = resolve_orientation(o.orientation, s.t);
   const int n = s.robot.dof(), m = s.task.size();
   if (!o.v.empty()) s.v = parse_vector_option(o.v, "--v", m, "task velocity values");
   if (!s.v && !o.common.q.empty())
@@ -131,6 +136,8 @@ struct VelocityIkCmd : StreamHooks {
     Eigen::VectorXd qd;  // in the output unit
     RankInfo info;       // of the task Jacobian: condition
     std::optional<double> sigma_min;
+    std::optional<AnalyticalAt> an;  // with --orientation
+    bool representation_singular() const { return an && an->a.representation_singular; }
   };
   IkSetup s;
   bool fail_if_unreachable = false;
@@ -143,13 +150,23 @@ struct VelocityIkCmd : StreamHooks {
     return k;
   }
 
-  Record make_record() const { return {*s.analysis, nullptr, {}, {}, {}, {}}; }
+  Record make_record() const {
+    Record r{*s.analysis, nullptr, {}, {}, {}, {}, {}};
+    if (s.orientation) r.an.emplace(s.robot);
+    return r;
+  }
 
   // The rank decision of the task analysis (the same as `rank`'s), then the solve with it, and
   // the conditioning of the task Jacobian.
   void compute(const Input& in, Record& r) const {
-    r.a.compute(in.q, TaskAnalysis::Needs::Values);
     r.v = in.v ? &*in.v : &*s.v;
+    if (r.an) {  // --orientation: the same analysis of J_A's task rows, or no solve at all
+      r.an->compute(s.robot, in.q, *s.orientation);
+      if (r.representation_singular()) return;
+      r.a.compute_from(r.an->a.J_A, TaskAnalysis::Needs::Values);
+    } else {
+      r.a.compute(in.q, TaskAnalysis::Needs::Values);
+    }
     VelocityIkOptions opt = s.opt;
     opt.rank = r.a.rank();
     r.ik = velocity_ik(r.a.Jt(), *r.v, opt);
@@ -165,6 +182,8 @@ struct VelocityIkCmd : StreamHooks {
     const VelocityIk& ik = r.ik;
     w.key("task").strings(s.names);
     if (!s.t.is_tool) write_target(w, s.t);
+    if (r.an) write_orientation_json(w, *s.orientation, r.an->a, false);
+    if (r.representation_singular()) return write_singular_json(r, w);
     w.key("v").vector(*r.v).key("qd").vector(r.qd).key("achieved").vector(ik.achieved);
     w.key("residual").value(ik.residual).key("within_tol").value(ik.within_tol);
     w.key("residual_tolerance").value(s.opt.residual_tol);
@@ -179,8 +198,26 @@ struct VelocityIkCmd : StreamHooks {
     w.key("sv_tolerance").value(ik.tolerance).key("clipped").integers(ik.clipped);
   }
 
+  // A representation singularity: no J_A, so no solve; the per-record results are null.
+  void write_singular_json(const Record& r, JsonWriter& w) const {
+    w.key("v").vector(*r.v);
+    for (const char* k : {"qd", "achieved", "residual", "within_tol"}) w.key(k).null();
+    w.key("residual_tolerance").value(s.opt.residual_tol);
+    w.key("rank").null().key("rank_max").value(rank_max());
+    for (const char* k : {"singular", "condition", "sigma_min"}) w.key(k).null();
+    w.key("method").value(s.method);
+    if (s.opt.damping) w.key("damping").value(*s.opt.damping);
+    w.key("sv_tolerance").value(s.analysis->tolerance()).key("clipped").integers({});
+  }
+
   void write_table(const Input&, const Record& r, std::string& out) const {
     const int n = s.robot.dof(), m = s.task.size(), p = s.p;
+    if (r.an) {
+      out += orientation_table(*s.orientation, r.an->a, n, p, false);
+      if (r.representation_singular())
+        return void(out +=
+                    "velocity-ik: none, " + representation_singular_note(*s.orientation) + "\n\n");
+    }
     const VelocityIk& ik = r.ik;
     Eigen::MatrixXd tv(m, 2);
     tv.col(0) = *r.v;
@@ -188,7 +225,7 @@ struct VelocityIkCmd : StreamHooks {
     out += "velocity-ik (" + std::string(s.method) +
            (s.opt.damping ? ", lambda " + table_number(*s.opt.damping, p) : std::string()) +
            ") for the " + describe_target(s.t, p) + ":\n";
-    out += format_matrix(tv, s.names, {"desired", "achieved"}, p);
+    out += format_matrix(tv, r.an ? rate_row_names(s.task) : s.names, {"desired", "achieved"}, p);
     out += "joint velocity" + std::string(s.deg ? " (deg/s for revolute joints)" : "") + ":\n" +
            format_matrix(r.qd, joint_labels(n), {}, p);
     out += "residual ||J qd - v||: " + small_number(ik.residual, p) +
@@ -202,6 +239,7 @@ struct VelocityIkCmd : StreamHooks {
   }
 
   void observe(const Input& in, const Record& r) {
+    if (r.representation_singular()) return;  // no solve, not counted as unreachable
     if (!r.ik.within_tol && unreachable++ == 0) first_line = in.line;
   }
 
@@ -236,11 +274,16 @@ void add_velocity_ik(CLI::App& app, Registry& registry) {
                   "(default 1e-10 * S, as in `rank`)");
   sub->add_flag("--fail-if-unreachable", o->fail_if_unreachable,
                 "exit 1 if any configuration's residual exceeds --tol (records still written)");
+  add_orientation_option(sub, o->orientation,
+                         "solve J_A qd = v: rows wx,wy,wz of v are the rates dphi1..dphi3 (tool "
+                         "only)");
   sub->footer(
       "Without damping or limits qd is the minimum-norm least-squares solution J^+ v; with\n"
       "--qd-limits each rate is clipped afterwards and `achieved` = J qd shows the effect.\n"
       "condition and sigma_min (sigma_r, r = rank_max) tell how close q is to a singularity.\n"
-      "On stdin a line {\"q\": [...], \"v\": [...]} carries its own v (then --v is optional).\n\n"
+      "On stdin a line {\"q\": [...], \"v\": [...]} carries its own v (then --v is optional).\n"
+      "With --orientation the rows wx,wy,wz of v are rates of phi (J_A qd = v is solved); where\n"
+      "E(phi) is singular the record has representation_singular true and null results.\n\n"
       "Examples:\n"
       "  moro-cli velocity-ik robots/planar_3r.yaml --q=0.2,0.8,-0.4 --task=vx,vy --v=0.1,0\n"
       "  moro-cli velocity-ik robots/puma560.yaml --q=0,0.5,-0.3,0,0.4,0 --v=0,0,0.1,0,0,0 \\\n"
