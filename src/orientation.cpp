@@ -20,33 +20,6 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return S;
 }
 
-// E(φ)⁻¹ in closed form (no determinant that loses digits near the singularity).
-Eigen::Matrix3d rate_matrix_inverse(const Eigen::Vector3d& phi, Orientation o) {
-  Eigen::Matrix3d M;
-  switch (o) {
-    case Orientation::Rpy: {
-      const double sp = std::sin(phi(1)), cp = std::cos(phi(1));
-      const double sy = std::sin(phi(2)), cy = std::cos(phi(2));
-      M << cy / cp, sy / cp, 0, -sy, cy, 0, cy * sp / cp, sy * sp / cp, 1;
-      return M;
-    }
-    case Orientation::Zyz: {
-      const double sa = std::sin(phi(0)), ca = std::cos(phi(0));
-      const double sb = std::sin(phi(1)), cb = std::cos(phi(1));
-      M << -cb * ca / sb, -cb * sa / sb, 1, -sa, ca, 0, ca / sb, sa / sb, 0;
-      return M;
-    }
-    case Orientation::Exp:
-      break;
-  }
-  // J_l⁻¹ = I - [φ]×/2 + (1 - (θ/2) cot(θ/2))/θ² [φ]×².
-  const double t = phi.norm(), t2 = t * t;
-  const double c = t < kSeries ? 1.0 / 12 + t2 / 720 + t2 * t2 / 30240
-                               : (1 - (t / 2) * std::cos(t / 2) / std::sin(t / 2)) / t2;
-  const Eigen::Matrix3d S = skew(phi);
-  return Eigen::Matrix3d::Identity() - 0.5 * S + c * S * S;
-}
-
 }  // namespace
 
 Orientation parse_orientation(const std::string& text) {
@@ -68,28 +41,44 @@ const char* orientation_name(Orientation o) {
   return "rpy";
 }
 
-Eigen::Vector3d orientation_angles(const Eigen::Matrix3d& R, Orientation o) {
+namespace {
+
+// φ(R) and, where E(φ) is regular, E(φ)⁻¹ from the sines and cosines the extraction already has
+// (sin and cos of an atan2 are its arguments over their norm): one pass, three atan2s.
+// Returns whether E(φ) is singular (then Einv is not set).
+bool angles_and_rate_inverse(const Eigen::Matrix3d& R, Orientation o, Eigen::Vector3d& phi,
+                             Eigen::Matrix3d* Einv) {
   switch (o) {
     case Orientation::Rpy: {
       // R = Rz(y) Ry(p) Rx(r): column 0 is (cy cp, sy cp, -sp). Yaw from it (0 where cp is
       // round-off), then roll from Rz(-y) R = Ry(p) Rx(r), whose row 1 is (0, cr, -sr): R(φ)
       // reproduces R whatever yaw round-off picked.
-      const double h = std::hypot(R(0, 0), R(1, 0));
-      const double yaw = h > kSnap ? std::atan2(R(1, 0), R(0, 0)) : 0.0;
-      const double pitch = std::atan2(-R(2, 0), h);
-      const double sy = std::sin(yaw), cy = std::cos(yaw);
+      const double h = std::sqrt(R(0, 0) * R(0, 0) + R(1, 0) * R(1, 0));
+      const bool snap = !(h > kSnap);
+      const double cy = snap ? 1.0 : R(0, 0) / h, sy = snap ? 0.0 : R(1, 0) / h;
       const double m11 = -sy * R(0, 1) + cy * R(1, 1), m12 = -sy * R(0, 2) + cy * R(1, 2);
-      return {std::atan2(-m12, m11), pitch, yaw};
+      phi << std::atan2(-m12, m11), std::atan2(-R(2, 0), h),
+          snap ? 0.0 : std::atan2(R(1, 0), R(0, 0));
+      const double r = std::sqrt(h * h + R(2, 0) * R(2, 0));
+      const double cp = h / r, sp = -R(2, 0) / r;
+      if (cp < kRepresentationTolerance) return true;
+      if (Einv) *Einv << cy / cp, sy / cp, 0, -sy, cy, 0, cy * sp / cp, sy * sp / cp, 1;
+      return false;
     }
     case Orientation::Zyz: {
       // R = Rz(a) Ry(b) Rz(c): column 2 is (ca sb, sa sb, cb). a from it (0 where sb is
       // round-off), then c from Rz(-a) R = Ry(b) Rz(c), whose row 1 is (sc, cc, 0).
-      const double h = std::hypot(R(0, 2), R(1, 2));
-      const double a = h > kSnap ? std::atan2(R(1, 2), R(0, 2)) : 0.0;
-      const double b = std::atan2(h, R(2, 2));
-      const double sa = std::sin(a), ca = std::cos(a);
+      const double h = std::sqrt(R(0, 2) * R(0, 2) + R(1, 2) * R(1, 2));
+      const bool snap = !(h > kSnap);
+      const double ca = snap ? 1.0 : R(0, 2) / h, sa = snap ? 0.0 : R(1, 2) / h;
       const double m10 = -sa * R(0, 0) + ca * R(1, 0), m11 = -sa * R(0, 1) + ca * R(1, 1);
-      return {a, b, std::atan2(m10, m11)};
+      phi << (snap ? 0.0 : std::atan2(R(1, 2), R(0, 2))), std::atan2(h, R(2, 2)),
+          std::atan2(m10, m11);
+      const double r = std::sqrt(h * h + R(2, 2) * R(2, 2));
+      const double sb = h / r, cb = R(2, 2) / r;
+      if (sb < kRepresentationTolerance) return true;
+      if (Einv) *Einv << -cb * ca / sb, -cb * sa / sb, 1, -sa, ca, 0, ca / sb, sa / sb, 0;
+      return false;
     }
     case Orientation::Exp:
       break;
@@ -100,9 +89,27 @@ Eigen::Vector3d orientation_angles(const Eigen::Matrix3d& R, Orientation o) {
   q.normalize();
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   const Eigen::Vector3d v = q.vec();
-  const double s = v.norm();
-  if (s == 0) return Eigen::Vector3d::Zero();
-  return (2 * std::atan2(s, q.w()) / s) * v;
+  const double s = v.norm();  // sin(θ/2); q.w() = cos(θ/2)
+  const double t = s == 0 ? 0.0 : 2 * std::atan2(s, q.w());
+  phi = s == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((t / s) * v);
+  // ‖φ‖ <= π: never within the tolerance of 2πk, k >= 1.
+  if (Einv) {
+    // J_l⁻¹ = I - [φ]×/2 + (1 - (θ/2) cot(θ/2))/θ² [φ]×², cot(θ/2) = w/s.
+    const double t2 = t * t;
+    const double c =
+        t < kSeries ? 1.0 / 12 + t2 / 720 + t2 * t2 / 30240 : (1 - (t / 2) * q.w() / s) / t2;
+    const Eigen::Matrix3d S = skew(phi);
+    *Einv = Eigen::Matrix3d::Identity() - 0.5 * S + c * S * S;
+  }
+  return false;
+}
+
+}  // namespace
+
+Eigen::Vector3d orientation_angles(const Eigen::Matrix3d& R, Orientation o) {
+  Eigen::Vector3d phi;
+  angles_and_rate_inverse(R, o, phi, nullptr);
+  return phi;
 }
 
 Eigen::Matrix3d orientation_matrix(const Eigen::Vector3d& phi, Orientation o) {
@@ -172,13 +179,12 @@ bool representation_singular(const Eigen::Vector3d& phi, Orientation o) {
 
 void analytical_jacobian(const Jacobian& J, const Eigen::Matrix3d& R, Orientation o,
                          AnalyticalJacobian& out) {
-  out.phi = orientation_angles(R, o);
-  out.representation_singular = representation_singular(out.phi, o);
+  Eigen::Matrix3d Einv;
+  out.representation_singular = angles_and_rate_inverse(R, o, out.phi, &Einv);
   if (out.representation_singular) {
     out.J_A.resize(6, 0);
     return;
   }
-  const Eigen::Matrix3d Einv = rate_matrix_inverse(out.phi, o);
   out.J_A.resize(6, J.cols());
   out.J_A.topRows<3>() = J.topRows<3>();
   out.J_A.bottomRows<3>().noalias() = Einv * J.bottomRows<3>();

@@ -201,6 +201,7 @@ TEST(Orientation, AnalyticalJacobianMatchesFiniteDifferencesOfPhi) {
       for (int k = 0; k < 3; ++k) {
         const Orientation o = kAll[k];
         const moro::AnalyticalJacobian a = moro::analytical_jacobian(J, f.T_tool().R, o);
+        EXPECT_EQ(a.representation_singular, moro::representation_singular(a.phi, o));
         // Away from the representation singularities (and from θ = π, where exp's φ flips).
         const double margin = o == Orientation::Rpy   ? std::abs(std::cos(a.phi(1)))
                               : o == Orientation::Zyz ? std::abs(std::sin(a.phi(1)))
