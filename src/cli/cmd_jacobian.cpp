@@ -31,8 +31,8 @@ struct JacobianCmd : StreamHooks {
   }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    if (orientation) return write_jacobian_and_analytical_json(w, r.J, *orientation, r.an.a, p);
     w.key("J").matrix(r.J);
-    if (orientation) write_orientation_json(w, *orientation, r.an.a, true);
   }
 
   void write_table(const Input&, const Record& r, std::string& s) const {

@@ -99,7 +99,7 @@ struct IkSetup {
 
 IkSetup setup_velocity_ik(const IkOptions& o) {
   Robot robot = load(o.common);
-  IkSetup s{std::move(robot), {}, {}, {}, {}, {}, {}, {}, "", o.common.deg, o.common.precision};
+  IkSetup s{std::move(robot), {}, {}, {}, {}, {}, {}, {}, "", o.common.deg, o.common.precision, {}};
   s.t = resolve_target(s.robot, o.target, false);
   s.task = resolve_task(o.task);
   s.orientation = resolve_orientation(o.orientation, s.t);

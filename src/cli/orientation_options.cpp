@@ -79,6 +79,32 @@ void write_orientation_json(JsonWriter& w, Orientation o, const AnalyticalJacobi
   a.representation_singular ? w.null() : w.matrix(a.J_A);
 }
 
+namespace {
+// The rows of M as JSON, "[..],[..]" (without the enclosing brackets), into `out`.
+void rows_text(const Eigen::Ref<const Eigen::MatrixXd>& M, int precision, std::string& out) {
+  out.clear();
+  JsonWriter(out, precision).matrix(M);
+  out.erase(out.size() - 1).erase(0, 1);
+}
+}  // namespace
+
+void write_jacobian_and_analytical_json(JsonWriter& w, const Jacobian& J, Orientation o,
+                                        const AnalyticalJacobian& a, int precision) {
+  thread_local std::string linear, angular, text;
+  rows_text(J.topRows<3>(), precision, linear);
+  rows_text(J.bottomRows<3>(), precision, angular);
+  text.assign("\"J\":[").append(linear).append(",").append(angular).append("]");
+  w.fields(text);
+  write_orientation_json(w, o, a, false);
+  if (a.representation_singular) {
+    w.key("J_A").null();
+    return;
+  }
+  rows_text(a.J_A.bottomRows<3>(), precision, angular);
+  text.assign("\"J_A\":[").append(linear).append(",").append(angular).append("]");
+  w.fields(text);
+}
+
 std::string representation_singular_note(Orientation o) {
   return std::string("representation singularity of ") + orientation_name(o) + " (" +
          singular_condition(o) + "): no analytical Jacobian";

@@ -45,6 +45,11 @@ struct AnalyticalAt {
 // "orientation", "phi", "representation_singular" and, with_J_A, "J_A" (null where singular).
 void write_orientation_json(JsonWriter& w, Orientation o, const AnalyticalJacobian& a,
                             bool with_J_A);
+// "J", then the orientation keys and "J_A", as w.key("J").matrix(J) and write_orientation_json
+// would write them, with the text of the linear rows (the same in J and J_A) formatted once.
+// `precision` must be w's.
+void write_jacobian_and_analytical_json(JsonWriter& w, const Jacobian& J, Orientation o,
+                                        const AnalyticalJacobian& a, int precision);
 // Table lines: φ with the representation's formula and, with_J_A, J_A or why there is none.
 std::string orientation_table(Orientation o, const AnalyticalJacobian& a, int n, int p,
                               bool with_J_A);
