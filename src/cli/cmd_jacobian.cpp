@@ -27,7 +27,8 @@ struct JacobianCmd : StreamHooks {
 
   void compute(const Input& in, Record& r) const {
     r.compute(robot, Target::tool(), in.q);
-    if (orientation) r.an.compute(robot, r.f, *orientation);
+    // r.J is the tool's world Jacobian (a --frame other than world would need r.an.compute).
+    if (orientation) r.an.compute_from(r.J, r.f, *orientation);
   }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {

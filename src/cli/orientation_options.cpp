@@ -59,6 +59,10 @@ void AnalyticalAt::compute(const Robot& robot, const Frames& frames, Orientation
   analytical_jacobian(J, frames.T_tool().R, o, a);
 }
 
+void AnalyticalAt::compute_from(const Jacobian& J_world, const Frames& frames, Orientation o) {
+  analytical_jacobian(J_world, frames.T_tool().R, o, a);
+}
+
 void AnalyticalAt::compute(const Robot& robot, const Eigen::VectorXd& q, Orientation o) {
   forward(robot, q, f);
   compute(robot, f, o);

@@ -36,6 +36,9 @@ struct AnalyticalAt {
   explicit AnalyticalAt(const Robot& robot) : f(robot.dof()), J(6, robot.dof()) {}
   // From the frames of a forward pass at q the caller did.
   void compute(const Robot& robot, const Frames& frames, Orientation o);
+  // From a world tool Jacobian the caller has (no second Jacobian): J_world must be in world
+  // axes at the tool origin, whatever frame the command prints.
+  void compute_from(const Jacobian& J_world, const Frames& frames, Orientation o);
   // With its own forward pass at q.
   void compute(const Robot& robot, const Eigen::VectorXd& q, Orientation o);
   // The task rows of J_A into Jt; false (Jt untouched) at a representation singularity.
