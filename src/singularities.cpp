@@ -13,8 +13,8 @@ namespace detail {
 
 Evaluator::Evaluator(const Robot& robot, const SingularityOptions& opts, int rank_max)
     : opts_(opts),
-      analysis_(robot, opts.task, opts.target, TolerancePolicy{opts.tol, opts.relative_tolerance},
-                64, 0x5eed, rank_max) {
+      analysis_(robot, opts.task, opts.target, opts.frame,
+                TolerancePolicy{opts.tol, opts.relative_tolerance}, 64, 0x5eed, rank_max) {
   for (int j = 1; j <= robot.dof(); ++j) {
     ranges_.push_back(sampling_range(robot, j));
     wraps_.push_back(robot.is_revolute(j) && !robot.joint(j).limits);
@@ -168,7 +168,7 @@ SingularityCheck check_singularity(TaskAnalysis& analysis, const Eigen::VectorXd
 SingularityCheck check_singularity(const Robot& robot, const Eigen::VectorXd& q,
                                    const SingularityOptions& opts, int rank_max) {
   robot.check_configuration_size(q.size());
-  TaskAnalysis analysis(robot, opts.task, opts.target,
+  TaskAnalysis analysis(robot, opts.task, opts.target, opts.frame,
                         TolerancePolicy{opts.tol, opts.relative_tolerance}, 64, 0x5eed, rank_max);
   return check_singularity(analysis, q);
 }

@@ -47,14 +47,14 @@ int count_above(const Eigen::VectorXd& sv, double tol) {
 }
 
 // The sampled Jacobians of the target (6 x n each), drawn as random_configuration draws them.
-std::vector<Jacobian> sample_jacobians(const Robot& robot, const Target& target, int samples,
-                                       std::uint64_t seed) {
+std::vector<Jacobian> sample_jacobians(const Robot& robot, const Target& target,
+                                       JacobianFrame frame, int samples, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   Frames frames(robot.dof());
   std::vector<Jacobian> out(static_cast<size_t>(std::max(samples, 0)), Jacobian(6, robot.dof()));
   for (Jacobian& J : out) {
     forward(robot, random_configuration(robot, rng), frames);
-    jacobian(robot, frames, target, J);
+    jacobian(robot, frames, target, frame, J);
   }
   return out;
 }
@@ -87,16 +87,23 @@ TaskScale scale_of(const Robot& robot, const std::vector<Jacobian>& Js, const Ta
 }  // namespace
 
 TaskScale task_scale(const Robot& robot, const Task& task, const Target& target, int samples,
-                     std::uint64_t seed) {
+                     std::uint64_t seed, JacobianFrame frame) {
   check_task(task);
-  return scale_of(robot, sample_jacobians(robot, target, samples, seed), task);
+  return scale_of(robot, sample_jacobians(robot, target, frame, samples, seed), task);
 }
 
 TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, TolerancePolicy policy,
                            int samples, std::uint64_t seed, int rank_max_override)
+    : TaskAnalysis(robot, std::move(task), target, JacobianFrame::World, policy, samples, seed,
+                   rank_max_override) {}
+
+TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, JacobianFrame frame,
+                           TolerancePolicy policy, int samples, std::uint64_t seed,
+                           int rank_max_override)
     : robot_(robot),
       task_(std::move(task)),
       target_(target),
+      frame_(frame),
       policy_(policy),
       frames_(robot.dof()),
       J_(6, robot.dof()),
@@ -110,7 +117,9 @@ TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, Toleran
                                 std::to_string(target_.link));
   if (policy_.tol && !(*policy_.tol >= 0 && std::isfinite(*policy_.tol)))
     throw std::invalid_argument("expected a finite tolerance >= 0");
-  const std::vector<Jacobian> Js = sample_jacobians(robot_, target_, samples, seed);
+  // The scale and rank_max of the Jacobian the decisions are made on: the spatial one's linear
+  // columns carry the lever arm about the world origin, so its scale differs.
+  const std::vector<Jacobian> Js = sample_jacobians(robot_, target_, frame_, samples, seed);
   scale_ = scale_of(robot_, Js, task_);
   // rank_max is a property of the arm and the task: always decided under the default policy.
   const double default_tol = policy_.relative * scale_.reference;
@@ -142,7 +151,7 @@ TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, Toleran
 void TaskAnalysis::compute(const Eigen::Ref<const Eigen::VectorXd>& q, Needs needs) {
   robot_.check_configuration_size(q.size());
   forward(robot_, q, frames_);
-  jacobian(robot_, frames_, target_, J_);
+  jacobian(robot_, frames_, target_, frame_, J_);
   compute_from(J_, needs);
   q_ = q;
   have_q_ = true;
@@ -188,6 +197,18 @@ void TaskAnalysis::compute_from(const Jacobian& J, Needs needs) {
 
 const Eigen::VectorXd& TaskAnalysis::singular_values() const {
   return svd_plain_.singularValues();
+}
+
+const Eigen::MatrixXd& TaskAnalysis::U() const {
+  if (!have_vectors_) throw std::logic_error("U() needs compute(q, Needs::Vectors)");
+  return svd_plain_.matrixU();
+}
+
+double TaskAnalysis::inverse_condition() const {
+  const int k = std::min(m(), n());
+  const Eigen::VectorXd& sv = singular_values();
+  if (!full_rank() || k == 0 || !(sv(0) > 0)) return 0;
+  return sv(k - 1) / sv(0);
 }
 
 const Eigen::VectorXd& TaskAnalysis::decision_values() {
@@ -276,7 +297,7 @@ Eigen::MatrixXd TaskAnalysis::lost_directions() {
           qg(j - 1) += step * unit * (2 * (static_cast<double>(rng() >> 11) * 0x1.0p-53) - 1);
         }
         forward(robot_, qg, f);
-        jacobian(robot_, f, target_, J);
+        jacobian(robot_, f, target_, frame_, J);
         task_jacobian(J, task_, Jt);
         g.compute(row_scale_.asDiagonal() * Jt * col_scale_.asDiagonal(), Eigen::ComputeFullU);
         if (std::min(count_above(g.singularValues(), tolerance_), r) < r) continue;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "moro/analysis.hpp"
+#include "moro/frames.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/robot.hpp"
 #include "moro/task_analysis.hpp"
@@ -22,6 +23,10 @@ namespace moro {
 struct SingularityOptions {
   Task task = Task::full();
   Target target = Target::tool();
+  // The frame of the Jacobian the task rows are taken from (docs/conventions.md). world and local
+  // have the same singular values; spatial's linear rows differ for tasks that do not take all
+  // six rows (the velocity of the point at the world origin).
+  JacobianFrame frame = JacobianFrame::World;
   // Absolute tolerance on the singular values; none: the TaskAnalysis default, relative_tolerance
   // times the task's scale S over the arm (unit-free, the same as `rank`).
   std::optional<double> tol;

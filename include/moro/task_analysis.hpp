@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "moro/analysis.hpp"
+#include "moro/frames.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
 #include "moro/robot.hpp"
@@ -51,14 +52,20 @@ class TaskAnalysis {
   // Samples `samples` seeded configurations within the limits (deterministic) for the scale and
   // rank_max. rank_max_override >= 0: use it instead of the sampled rank_max. The analysis keeps
   // its own copy of the robot, so it cannot go stale. Throws std::invalid_argument on a bad task
-  // row or target link.
+  // row or target link. `frame`: the frame of the 6 x n Jacobian the task rows are taken from
+  // (docs/conventions.md), applied everywhere the analysis evaluates it (the samples for the
+  // scale and rank_max, compute(q), the configuration near q in lost_directions).
   TaskAnalysis(const Robot& robot, Task task, Target target, TolerancePolicy policy = {},
                int samples = 64, std::uint64_t seed = 0x5eed, int rank_max_override = -1);
+  TaskAnalysis(const Robot& robot, Task task, Target target, JacobianFrame frame,
+               TolerancePolicy policy = {}, int samples = 64, std::uint64_t seed = 0x5eed,
+               int rank_max_override = -1);
 
   // Per run: robot, task (m rows), joints (n), rank_max, scale and tolerance.
   const Robot& robot() const { return robot_; }
   const Task& task() const { return task_; }
   const Target& target() const { return target_; }
+  JacobianFrame frame() const { return frame_; }
   int m() const { return task_.size(); }
   int n() const { return robot_.dof(); }
   int rank_max() const { return rank_max_.rank_max; }
@@ -73,17 +80,24 @@ class TaskAnalysis {
   // One forward pass, the target's Jacobian and one SVD of the decision matrix at q (n values,
   // rad / length). Throws std::invalid_argument if q has the wrong size.
   void compute(const Eigen::Ref<const Eigen::VectorXd>& q, Needs needs = Needs::Vectors);
-  // As compute(), from the 6 x n Jacobian of the target computed by the caller.
+  // As compute(), from the 6 x n Jacobian of the target computed by the caller, already in
+  // frame() (not changed again).
   void compute_from(const Jacobian& J, Needs needs = Needs::Vectors);
 
   // Queries on the last compute().
   const Frames& frames() const { return frames_; }   // after compute(q) only
-  const Jacobian& J() const { return J_; }           // 6 x n, world axes, at the target
+  const Jacobian& J() const { return J_; }           // 6 x n, in frame()
   const Eigen::MatrixXd& Jt() const { return Jt_; }  // m x n task Jacobian
   // The m x n matrix the rank is decided on: D Jt C, or Jt itself when not scaled.
   const Eigen::MatrixXd& decision_matrix() const { return scaled_ ? Jd_ : Jt_; }
   // The singular values of Jt, descending, min(m, n) (those docs/cli.md reports, as numpy gives).
   const Eigen::VectorXd& singular_values() const;
+  // The left singular vectors of Jt (m x m, columns in the order of singular_values(); the
+  // last m - min(m, n) span what Jt cannot reach). Needs::Vectors only: valid after
+  // compute(q, Needs::Vectors) or compute_from(J, Needs::Vectors).
+  const Eigen::MatrixXd& U() const;
+  // sigma_min(m, n) / sigma_max of Jt: 0 where rank < min(m, n) (never infinite), 0 for m or n = 0.
+  double inverse_condition() const;
   // The values the rank is decided on: those of D Jt C (== singular_values() unless scaled;
   // their SVD is computed on first use where compute() could decide without it).
   const Eigen::VectorXd& decision_values();
@@ -117,6 +131,7 @@ class TaskAnalysis {
   Robot robot_;
   Task task_;
   Target target_;
+  JacobianFrame frame_ = JacobianFrame::World;
   TolerancePolicy policy_;
   TaskScale scale_;
   RankMax rank_max_;
@@ -136,8 +151,9 @@ class TaskAnalysis {
   bool have_q_ = false;
 };
 
-// The scale of a task over the arm (see TaskScale) from `samples` seeded configurations.
+// The scale of a task over the arm (see TaskScale) from `samples` seeded configurations, of the
+// Jacobian in `frame`.
 TaskScale task_scale(const Robot& robot, const Task& task, const Target& target, int samples = 64,
-                     std::uint64_t seed = 0x5eed);
+                     std::uint64_t seed = 0x5eed, JacobianFrame frame = JacobianFrame::World);
 
 }  // namespace moro

@@ -7,6 +7,7 @@
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
 #include "table.hpp"
+#include "target_options.hpp"
 
 namespace moro::cli {
 
@@ -15,37 +16,50 @@ struct JacobianCmd : StreamHooks {
   using Record = JacobianAt;
   explicit JacobianCmd(Robot r) : robot(std::move(r)) {}
   Robot robot;
+  JacobianFrame frame = JacobianFrame::World;
+  std::string header;  // the table line above J, the same for every record
   int p = 0;
 
-  Record make_record() const { return JacobianAt(robot); }
+  Record make_record() const { return JacobianAt(robot, frame); }
 
   void compute(const Input& in, Record& r) const { r.compute(robot, Target::tool(), in.q); }
 
-  void write_json(const Input&, const Record& r, JsonWriter& w) const { w.key("J").matrix(r.J); }
+  void write_json(const Input&, const Record& r, JsonWriter& w) const {
+    w.key("frame").value(frame_name(frame)).key("J").matrix(r.J);
+  }
 
   void write_table(const Input&, const Record& r, std::string& s) const {
-    s += "J (tool origin, world axes):\n" +
-         format_matrix(r.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
+    s += header + format_matrix(r.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
   }
+};
+
+struct JacobianOptions {
+  CommonOptions common;
+  TargetOptions target;  // --frame only
 };
 }  // namespace
 
 void add_jacobian(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<CommonOptions>();
+  auto o = std::make_shared<JacobianOptions>();
   CLI::App* sub = app.add_subcommand(
       "jacobian", "geometric Jacobian of the tool origin (6 x n, rows vx..wz, world axes)");
-  add_common_options(sub, *o);
+  add_common_options(sub, o->common);
+  add_frame_option(sub, o->target);
   sub->footer(
       "J maps joint rates to [v; w]: v the velocity of the tool origin, w the angular velocity of\n"
-      "the last link, both in world axes (frame {0} when the file has no base).\n\n"
+      "the last link, both in world axes (frame {0} when the file has no base); --frame=local\n"
+      "gives both in tool axes, --frame=spatial v of the body point at the world origin.\n\n"
       "Examples:\n"
       "  moro-cli jacobian robots/puma560.yaml --q=0,0.5,-0.3,0,0.4,0\n"
       "  moro-cli jacobian robots/planar_2r.yaml --q=0,90 --deg\n"
       "  moro-cli jacobian robots/ur5.yaml --format=json < configurations.txt");
   registry.push_back({sub, [o]() {
-                        JacobianCmd cmd(load(*o));
-                        cmd.p = o->precision;
-                        run_stream(*o, cmd.robot, cmd);
+                        JacobianCmd cmd(load(o->common));
+                        cmd.frame = resolve_frame(o->target);
+                        cmd.header = "J (tool origin; " +
+                                     describe_frame(cmd.frame, Target::tool()) + "):\n";
+                        cmd.p = o->common.precision;
+                        run_stream(o->common, cmd.robot, cmd);
                       }});
 }
 

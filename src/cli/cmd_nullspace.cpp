@@ -41,7 +41,7 @@ NullSetup setup_nullspace(const NullOptions& o) {
   std::optional<Eigen::VectorXd> qd;
   if (!o.project.empty())
     qd = parse_vector_option(o.project, "--project", robot.dof(), "joint rates");
-  TaskAnalysis analysis(robot, task, t, TolerancePolicy{tol});
+  TaskAnalysis analysis(robot, task, t, resolve_frame(o.target), TolerancePolicy{tol});
   Eigen::VectorXd unit = joint_unit(robot, o.common.deg);
   return {std::move(robot),  t, task, tol, std::move(analysis), qd, unit, task.names(),
           o.common.precision};
@@ -74,6 +74,7 @@ struct Nullspace : StreamHooks {
     const RankInfo& info = r.info;
     w.key("task").strings(s.names);
     if (!s.t.is_tool) write_target(w, s.t);
+    w.key("frame").value(frame_name(r.a.frame()));
     w.key("rank").value(info.rank).key("rank_max").value(info.rank_max);
     w.key("dimension").value(static_cast<int>(r.ns.basis.cols())).key("basis").columns(r.ns.basis);
     w.key("residual").value(r.ns.residual);

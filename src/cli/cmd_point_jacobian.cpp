@@ -25,10 +25,11 @@ struct PointJacobian : StreamHooks {
   explicit PointJacobian(Robot r) : robot(std::move(r)) {}
   Robot robot;
   Target t;
+  JacobianFrame frame = JacobianFrame::World;
   bool com = false;
   int p = 0;
 
-  Record make_record() const { return {JacobianAt(robot), Eigen::Vector3d::Zero()}; }
+  Record make_record() const { return {JacobianAt(robot, frame), Eigen::Vector3d::Zero()}; }
 
   void compute(const Input& in, Record& r) const {
     r.at.compute(robot, t, in.q);
@@ -37,14 +38,14 @@ struct PointJacobian : StreamHooks {
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
     w.key("link").value(t.link).key("point").vector(t.point).key("position").vector(r.position);
-    w.key("J").matrix(r.at.J);
+    w.key("frame").value(frame_name(frame)).key("J").matrix(r.at.J);
   }
 
   void write_table(const Input&, const Record& r, std::string& s) const {
     const std::string k = std::to_string(t.link);
     s += "link " + k + (com ? ", centre of mass " : ", point ") + format_vector(t.point, p) +
          " (in frame {" + k + "}), world position " + format_vector(r.position, p) + "\n" +
-         "J (v of the point, w of link " + k + ", world axes):\n" +
+         "J (v of the point, w of link " + k + "; " + describe_frame(frame, t) + "):\n" +
          format_matrix(r.at.J, row_labels(), joint_labels(robot.dof()), p) + "\n";
   }
 };
@@ -67,6 +68,7 @@ void add_point_jacobian(CLI::App& app, Registry& registry) {
                         PointJacobian cmd(load(o->common));
                         cmd.t = resolve_target(cmd.robot, o->target, true);
                         cmd.com = o->target.is_com();
+                        cmd.frame = resolve_frame(o->target);
                         cmd.p = o->common.precision;
                         run_stream(o->common, cmd.robot, cmd);
                       }});

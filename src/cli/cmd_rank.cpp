@@ -16,6 +16,7 @@ namespace moro::cli {
 namespace {
 struct RankOptions : AnalysisOptions {
   bool directions = false;
+  bool ellipsoid = false;
 };
 
 std::vector<std::string> labels(const char* stem, Eigen::Index count, Eigen::Index first = 1) {
@@ -36,7 +37,7 @@ std::string rank_table(const Task& task, const Target& t, const RankInfo& info,
   std::string s = "task: ";
   const auto names = task.names();
   for (size_t i = 0; i < names.size(); ++i) s += (i ? "," : "") + names[i];
-  s += " of the " + describe_target(t, p) + "\n";
+  s += " of the " + describe_target(t, p) + " (" + describe_frame(a.frame(), t) + ")\n";
   s += "singular values (descending):\n" +
        format_matrix(info.singular_values.transpose(), {},
                      labels("sigma", info.singular_values.size()), p);
@@ -64,12 +65,14 @@ RankSetup setup_rank(const RankOptions& o) {
   const Target t = resolve_target(robot, o.target, false);
   const Task task = resolve_task(o.task);
   const std::optional<double> tol = resolve_tolerance(o.task.tol, "--tol");
-  TaskAnalysis analysis(robot, task, t, TolerancePolicy{tol});
+  const JacobianFrame frame = resolve_frame(o.target);
+  TaskAnalysis analysis(robot, task, t, frame, TolerancePolicy{tol});
   RankSetup s{std::move(robot),   t, task, tol, std::move(analysis), task.names(),
               o.common.precision, ""};
   s.task_fields = constant_fields([&](JsonWriter& c) {
     c.key("task").strings(s.names);
     if (!t.is_tool) write_target(c, t);
+    c.key("frame").value(frame_name(frame));
     c.key("rank_max").value(s.analysis.rank_max());
   });
   return s;
@@ -80,23 +83,39 @@ struct RankCmd : StreamHooks {
     TaskAnalysis a;
     RankInfo info;
     std::optional<double> sigma_min, decision_sigma_min;
+    double inverse_condition = 0;
     Eigen::MatrixXd lost;
+    // With --ellipsoid, min(m, n) task-space axes each: U columns times sigma, and times 1/sigma
+    // for the first `rank` (the others are unbounded: null in JSON).
+    Eigen::MatrixXd velocity_axes, force_axes;
   };
   RankSetup s;
   bool directions_json = false;
   bool json = false;
+  bool ellipsoid = false;
 
   std::string table_preamble() const { return analysis_preamble(s.analysis); }
 
-  Record make_record() const { return {s.analysis, RankInfo(), {}, {}, Eigen::MatrixXd()}; }
+  Record make_record() const { return {s.analysis, RankInfo(), {}, {}, 0, {}, {}, {}}; }
 
-  // The analysis of one configuration: one SVD (values only unless lost directions are shown).
+  // The analysis of one configuration: one SVD (values only unless lost directions or the
+  // ellipsoids are shown).
   void compute(const Input& in, Record& r) const {
     const bool lost = !json || directions_json;
-    r.a.compute(in.q, lost ? TaskAnalysis::Needs::Vectors : TaskAnalysis::Needs::Values);
+    r.a.compute(in.q, lost || ellipsoid ? TaskAnalysis::Needs::Vectors
+                                        : TaskAnalysis::Needs::Values);
     r.info = r.a.info();
     r.sigma_min = r.a.sigma_min();
+    r.inverse_condition = r.a.inverse_condition();
     if (lost) r.lost = r.a.lost_directions();
+    if (ellipsoid) {
+      const Eigen::VectorXd& sv = r.a.singular_values();
+      const Eigen::Index k = sv.size();
+      r.velocity_axes = r.a.U().leftCols(k) * sv.asDiagonal();
+      const Eigen::Index bounded = std::min<Eigen::Index>(r.a.rank(), k);
+      r.force_axes =
+          r.a.U().leftCols(bounded) * sv.head(bounded).cwiseInverse().asDiagonal();
+    }
   }
 
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
@@ -111,11 +130,18 @@ struct RankCmd : StreamHooks {
       w.value(*info.condition);
     else
       w.null();
+    w.key("inverse_condition").value(r.inverse_condition);
     w.key("manipulability").value(info.manipulability);
     write_sigma_min(w, r.a, r.sigma_min, r.decision_sigma_min);
     w.key("tolerance_source").value(tolerance_source(s.tol.has_value()));
     w.key("rank_max_method").value(kRankMaxMethod);
     if (directions_json) w.key("lost_directions").columns(r.lost);
+    if (ellipsoid) {
+      w.key("velocity_ellipsoid").columns(r.velocity_axes).key("force_ellipsoid").begin_array();
+      for (Eigen::Index i = 0; i < r.velocity_axes.cols(); ++i)
+        i < r.force_axes.cols() ? w.vector(r.force_axes.col(i)) : w.null();
+      w.end_array();
+    }
   }
 
   void write_table(const Input&, const Record& r, std::string& out) const {
@@ -127,6 +153,7 @@ struct RankCmd : StreamHooks {
            (info.full_rank ? "=" : "<") +
            " min(m,n) = " + std::to_string(std::min(s.task.size(), s.robot.dof())) + ")\n";
     out += "condition: " + (info.condition ? table_number(*info.condition, p) : "inf") +
+           "   inverse condition: " + table_number(r.inverse_condition, p) +
            "   manipulability: " + table_number(info.manipulability, p) + "\n" +
            sigma_min_line(r.a, r.sigma_min, r.decision_sigma_min, p);
     if (r.lost.cols() > 0)
@@ -134,6 +161,17 @@ struct RankCmd : StreamHooks {
           "lost directions (task-space unit vectors the arm cannot move in here, but can "
           "elsewhere):\n" +
           format_matrix(r.lost, s.names, labels("d", r.lost.cols()), p);
+    if (ellipsoid) {
+      const Eigen::Index k = r.velocity_axes.cols(), bounded = r.force_axes.cols();
+      out += "velocity ellipsoid (principal axes: U columns times sigma):\n" +
+             format_matrix(r.velocity_axes, s.names, labels("e", k), p);
+      out += "force ellipsoid (principal axes: U columns over sigma";
+      if (bounded < k)
+        out += "; e" + std::to_string(bounded + 1) + (bounded + 1 < k ? "..e" + std::to_string(k) : "") +
+               " unbounded";
+      out += "):\n";
+      if (bounded > 0) out += format_matrix(r.force_axes, s.names, labels("e", bounded), p);
+    }
     out += "\n";
   }
 };
@@ -148,13 +186,17 @@ void add_rank(CLI::App& app, Registry& registry) {
   sub->add_flag("--lost-directions", o->directions,
                 "JSON: add lost_directions, the rank_max - rank task-space unit vectors the arm "
                 "cannot move in at q but can elsewhere (tables always show them)");
+  sub->add_flag("--ellipsoid", o->ellipsoid,
+                "add the principal axes of the velocity ellipsoid (U columns times sigma) and of "
+                "the force ellipsoid (U columns over sigma, null beyond the rank)");
   sub->footer(
       "The task Jacobian is the --task rows of the Jacobian of the tool origin, or of the point\n"
       "--link=K --point=X,Y,Z / --com=K. rank counts singular values above the tolerance;\n"
       "rank_max is the largest rank of the task anywhere in the joint limits, estimated once\n"
       "from seeded random configurations (JSON rank_max_method \"sampled\"; tables say how on\n"
       "their first line). singular = rank < rank_max;\n"
-      "full_rank = rank == min(m,n) (moro's notion). condition is null where rank < min(m,n);\n"
+      "full_rank = rank == min(m,n) (moro's notion). condition is null where rank < min(m,n),\n"
+      "inverse_condition (sigma_min / sigma_max) is 0 there;\n"
       "manipulability = sqrt(det(J J^T)), 0 where m > n or rank < m. See docs/analysis.md.\n\n"
       "Examples:\n"
       "  moro-cli rank robots/planar_2r.yaml --q=0,pi/2 --task=vx,vy\n"
@@ -162,7 +204,8 @@ void add_rank(CLI::App& app, Registry& registry) {
       "  moro-cli rank robots/ur5.yaml --task=position --format=json < configurations.txt");
   registry.push_back(
       {sub, [o]() {
-         RankCmd cmd{{}, setup_rank(*o), o->directions, o->common.fmt() == Format::Json};
+         RankCmd cmd{
+             {}, setup_rank(*o), o->directions, o->common.fmt() == Format::Json, o->ellipsoid};
          run_stream(o->common, cmd.s.robot, cmd);
        }});
 }

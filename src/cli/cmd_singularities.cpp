@@ -65,6 +65,7 @@ SingularityOptions singularity_options(const Robot& robot, const SingularityCliO
   SingularityOptions so;
   so.task = resolve_task(o.task);
   so.target = resolve_target(robot, o.target, false);
+  so.frame = resolve_frame(o.target);
   so.tol = resolve_tolerance(o.task.tol, "--tol");
   return so;
 }
@@ -83,7 +84,8 @@ struct CheckSetup {
 CheckSetup setup_check(const SingularityCliOptions& o) {
   Robot robot = load(o.common);
   const SingularityOptions so = singularity_options(robot, o);
-  TaskAnalysis analysis(robot, so.task, so.target, TolerancePolicy{so.tol, so.relative_tolerance});
+  TaskAnalysis analysis(robot, so.task, so.target, so.frame,
+                        TolerancePolicy{so.tol, so.relative_tolerance});
   const int rank_max = analysis.rank_max();
   return {std::move(robot), so,          std::move(analysis), rank_max,
           so.task.names(),  o.task.task, o.common.precision};
@@ -109,6 +111,7 @@ struct Check : StreamHooks {
     const SingularityCheck& r = rec.r;
     w.key("task").strings(s.rows);
     write_target(w, s.so.target);
+    w.key("frame").value(frame_name(s.so.frame));
     w.key("singular").value(r.singular).key("rank").value(r.rank).key("rank_max").value(s.rank_max);
     w.key("tolerance").value(r.tolerance);
     write_sigma_min(w, rec.a, r.sigma_min, r.decision_sigma_min);
@@ -123,7 +126,7 @@ struct Check : StreamHooks {
     if (!s.so.target.is_tool) out += "target: " + describe_target(s.so.target, p) + "\n";
     out += std::string(r.singular ? "singular" : "not singular") + ": rank " +
            std::to_string(r.rank) + " of rank_max " + std::to_string(s.rank_max) + " (task " +
-           s.task_text + ")\n";
+           s.task_text + "; " + describe_frame(s.so.frame, s.so.target) + ")\n";
     out += sigma_min_line(rec.a, r.sigma_min, r.decision_sigma_min, p);
     out += "tolerance: " + small_number(r.tolerance, p) + " " + tolerance_note(rec.a) + "\n";
     if (r.lost_directions.cols()) {
@@ -282,6 +285,7 @@ void run_search(const SingularityCliOptions& o) {
     w.begin_object().key("robot").value(name).key("dof").value(robot.dof());
     w.key("task").strings(rows);
     write_target(w, so.singularity.target);
+    w.key("frame").value(frame_name(so.singularity.frame));
     w.key("rank_max").value(r.rank_max);
     w.key("tolerance").value(r.tolerance);
     if (!so.singularity.tol) w.key("relative_tolerance").value(so.singularity.relative_tolerance);
@@ -305,7 +309,8 @@ void run_search(const SingularityCliOptions& o) {
     w.end_object().end_line();
   } else {
     s += "robot: " + name + " (" + plural(static_cast<size_t>(robot.dof()), "joint", "joints") +
-         ")   task: " + o.task.task + "   rank_max: " + std::to_string(r.rank_max) + "\n";
+         ")   task: " + o.task.task + "   frame: " + frame_name(so.singularity.frame) +
+         "   rank_max: " + std::to_string(r.rank_max) + "\n";
     if (!so.singularity.target.is_tool)
       s += "target: " + describe_target(so.singularity.target, p) + "\n";
     s += "searched " + plural(static_cast<size_t>(r.started), "seeded start", "seeded starts") +

@@ -27,6 +27,7 @@ struct Velocity : StreamHooks {
   Robot robot;
   Target t;
   Task task;
+  JacobianFrame frame;
   std::optional<Eigen::VectorXd> qd_option;  // as given
   Eigen::VectorXd unit;                      // rad(/s) per given unit
   std::vector<std::string> names;
@@ -38,6 +39,7 @@ struct Velocity : StreamHooks {
       : robot(std::move(r)),
         t(resolve_target(robot, o.target, false)),
         task(resolve_task(o.task)),
+        frame(resolve_frame(o.target)),
         unit(joint_unit(robot, o.common.deg)),
         names(task.names()),
         deg(o.common.deg),
@@ -55,7 +57,7 @@ struct Velocity : StreamHooks {
   }
 
   Record make_record() const {
-    return {TaskJacobian(robot, task), nullptr, Eigen::VectorXd(), Eigen::Vector3d::Zero()};
+    return {TaskJacobian(robot, task, frame), nullptr, Eigen::VectorXd(), Eigen::Vector3d::Zero()};
   }
 
   void compute(const Input& in, Record& r) const {
@@ -68,12 +70,14 @@ struct Velocity : StreamHooks {
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
     w.key("qd").vector(*r.qd_given).key("task").strings(names);
     write_target(w, t);
+    w.key("frame").value(frame_name(frame));
     w.key("position").vector(r.position).key("v").vector(r.v);
   }
 
   void write_table(const Input&, const Record& r, std::string& s) const {
     s += "velocity of the " + describe_target(t, p) + " for qd = " + format_vector(*r.qd_given, p) +
-         (deg ? " (deg/s)" : "") + ", world axes:\n" + format_matrix(r.v, names, {}, p) + "\n";
+         (deg ? " (deg/s)" : "") + " (" + describe_frame(frame, t) + "):\n" +
+         format_matrix(r.v, names, {}, p) + "\n";
   }
 };
 }  // namespace
@@ -89,7 +93,9 @@ void add_velocity(CLI::App& app, Registry& registry) {
                   "{\"q\": [...], \"qd\": [...]} gives its own");
   sub->footer(
       "v (vx,vy,vz) is the velocity of the tool origin or of the point, w (wx,wy,wz) the angular\n"
-      "velocity of its link, in world axes; --task picks and orders the rows. On stdin a line\n"
+      "velocity of its link, in world axes (--frame=local: the axes of the frame the target is\n"
+      "fixed to; --frame=spatial: v of the body point at the world origin); --task picks and\n"
+      "orders the rows. On stdin a line\n"
       "{\"q\": [...], \"qd\": [...]} carries its own joint rates (then --qd is optional).\n\n"
       "Examples:\n"
       "  moro-cli velocity robots/planar_2r.yaml --q=0,pi/2 --qd=1,0 --task=vx,vy\n"

@@ -111,7 +111,7 @@ IkSetup setup_velocity_ik(const IkOptions& o) {
       throw UsageError("--damping: expected a finite lambda > 0, got '" + o.damping + "'");
   }
   if (!o.limits.empty()) opt.limits = parse_rate_limits(o.limits, n);
-  s.analysis.emplace(s.robot, s.task, s.t, TolerancePolicy{opt.sv_tol});
+  s.analysis.emplace(s.robot, s.task, s.t, resolve_frame(o.target), TolerancePolicy{opt.sv_tol});
   opt.rank_max = s.analysis->rank_max();
   s.names = s.task.names();
   s.scale = joint_unit(s.robot, o.common.deg).cwiseInverse();
@@ -165,6 +165,7 @@ struct VelocityIkCmd : StreamHooks {
     const VelocityIk& ik = r.ik;
     w.key("task").strings(s.names);
     if (!s.t.is_tool) write_target(w, s.t);
+    w.key("frame").value(frame_name(r.a.frame()));
     w.key("v").vector(*r.v).key("qd").vector(r.qd).key("achieved").vector(ik.achieved);
     w.key("residual").value(ik.residual).key("within_tol").value(ik.within_tol);
     w.key("residual_tolerance").value(s.opt.residual_tol);
@@ -187,7 +188,8 @@ struct VelocityIkCmd : StreamHooks {
     tv.col(1) = ik.achieved;
     out += "velocity-ik (" + std::string(s.method) +
            (s.opt.damping ? ", lambda " + table_number(*s.opt.damping, p) : std::string()) +
-           ") for the " + describe_target(s.t, p) + ":\n";
+           ") for the " + describe_target(s.t, p) + " (" + describe_frame(r.a.frame(), s.t) +
+           "):\n";
     out += format_matrix(tv, s.names, {"desired", "achieved"}, p);
     out += "joint velocity" + std::string(s.deg ? " (deg/s for revolute joints)" : "") + ":\n" +
            format_matrix(r.qd, joint_labels(n), {}, p);

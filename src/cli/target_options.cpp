@@ -20,6 +20,37 @@ void add_target_options(CLI::App* sub, TargetOptions& t) {
   point->needs(t.link_option);
   t.com_option->excludes(t.link_option);
   t.com_option->excludes(point);
+  add_frame_option(sub, t);
+}
+
+void add_frame_option(CLI::App* sub, TargetOptions& t) {
+  sub->add_option("--frame", t.frame,
+                  "frame of the Jacobian: world (world axes, at the target), local (axes of the "
+                  "frame the target is fixed to, at the target) or spatial (world axes, at the "
+                  "world origin); docs/conventions.md")
+      ->type_name("F")
+      ->capture_default_str();
+}
+
+JacobianFrame resolve_frame(const TargetOptions& t) {
+  try {
+    return parse_frame(t.frame);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--frame: ") + e.what());
+  }
+}
+
+std::string describe_frame(JacobianFrame frame, const Target& t) {
+  switch (frame) {
+    case JacobianFrame::Local:
+      return std::string("frame local: ") +
+             (t.is_tool ? "tool axes" : "axes of frame {" + std::to_string(t.link) + "}");
+    case JacobianFrame::Spatial:
+      return "frame spatial: world axes, v of the body point at the world origin";
+    case JacobianFrame::World:
+      break;
+  }
+  return "frame world: world axes";
 }
 
 Target resolve_target(const Robot& robot, const TargetOptions& t, bool required) {
