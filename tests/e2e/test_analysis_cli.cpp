@@ -48,7 +48,8 @@ TEST(RankCli, ContractKeysAndTwoLinkClosedForm) {
   EXPECT_EQ(keys(j),
             (std::set<std::string>{"q", "task", "rank", "rank_max", "singular", "singular_values",
                                    "tolerance", "condition", "manipulability", "full_rank",
-                                   "tolerance_source", "rank_max_method", "sigma_min"}));
+                                   "tolerance_source", "rank_max_method", "sigma_min", "frame",
+                                   "inverse_condition"}));
   EXPECT_EQ(j["task"], json({"vx", "vy"}));
   EXPECT_NEAR(j["manipulability"].get<double>(), 6.0, 1e-13);  // a1 a2 |sin q2|
   EXPECT_EQ(j["rank"], 2);
