@@ -7,14 +7,17 @@
 #include <algorithm>
 #include <filesystem>
 #include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/utilities/svd_eigen_HH.hpp>
 #include <random>
 
 #include "moro/analysis.hpp"
+#include "moro/frames.hpp"
 #include "moro/kinematics.hpp"
 #include "moro/robot_file.hpp"
 #include "moro/task_analysis.hpp"
+#include "random_robot.hpp"
 
 namespace {
 using moro::Robot;
@@ -178,4 +181,53 @@ TEST(AnalysisVsKdl, PublishedAndRandomRobots) {
   EXPECT_GE(compared, 40 * 2 * 5 * 4);
 }
 
+}  // namespace
+
+namespace {
+// The frames of --frame against KDL: its solver's result is the world Jacobian at the tip
+// ("hybrid"); changeBase(R^T) gives the tip's own axes (local), changeRefPoint(-p) the reference
+// point at the world origin (spatial). The tool (tip = the robot's tool) and a point on link k
+// (tip = a translation in frame {k}, so the tip frame's axes are {k}'s).
+TEST(FramesVsKdl, LocalAndSpatialOnRandomRobots) {
+  std::mt19937_64 rng(83);
+  for (int r = 0; r < 10; ++r) {
+    const Robot robot = moro::test::random_robot(rng);
+    const Eigen::VectorXd q = moro::test::random_q(robot, rng);
+    const int n = robot.dof();
+    const int k = 1 + static_cast<int>(rng() % static_cast<unsigned>(n));
+    const Eigen::Vector3d point = Eigen::Vector3d::Random();
+    const moro::Target targets[] = {moro::Target::tool(), moro::Target::on_link(k, point)};
+    moro::Frames f(n);
+    moro::forward(robot, q, f);
+    for (const moro::Target& t : targets) {
+      const int links = t.is_tool ? n : t.link;
+      const KDL::Frame tip = t.is_tool ? to_kdl(robot.tool())
+                                       : KDL::Frame(KDL::Vector(point.x(), point.y(), point.z()));
+      const KDL::Chain chain = kdl_chain(robot, links, tip);
+      KDL::ChainJntToJacSolver solver(chain);
+      KDL::ChainFkSolverPos_recursive fk(chain);
+      KDL::JntArray qk(static_cast<unsigned>(links));
+      for (int i = 0; i < links; ++i) qk(static_cast<unsigned>(i)) = q(i);
+      KDL::Jacobian hybrid(static_cast<unsigned>(links));
+      ASSERT_GE(solver.JntToJac(qk, hybrid), 0);
+      KDL::Frame pose;
+      ASSERT_GE(fk.JntToCart(qk, pose), 0);
+      KDL::Jacobian local(hybrid.columns()), spatial(hybrid.columns());
+      KDL::changeBase(hybrid, pose.M.Inverse(), local);
+      KDL::changeRefPoint(hybrid, -pose.p, spatial);
+      const double scale = 1 + pose.p.Norm() + robot.base().translation().norm();
+      for (const auto& [frame, kdl] :
+           {std::pair{moro::JacobianFrame::Local, &local},
+            std::pair{moro::JacobianFrame::Spatial, &spatial}}) {
+        moro::Jacobian J(6, n);
+        moro::jacobian(robot, f, t, frame, J);
+        EXPECT_LT((J.leftCols(links) - kdl->data).cwiseAbs().maxCoeff(), 1e-12 * scale)
+            << "robot " << r << (t.is_tool ? " tool " : " point ") << moro::frame_name(frame);
+        if (links < n) {
+          EXPECT_EQ(J.rightCols(n - links).cwiseAbs().maxCoeff(), 0);
+        }
+      }
+    }
+  }
+}
 }  // namespace
