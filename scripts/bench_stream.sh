@@ -4,6 +4,7 @@
 # maximum resident set size (GNU time -v). The input is generated deterministically (seeded).
 # Usage: scripts/bench_stream.sh [MORO_CLI [ROBOT]]
 #   env: COUNTS="100000 1000000"  COMMANDS="jacobian rank fk"  FORMAT=json  SEED=1
+#        EXTRA="--frame=local"  (more options for every command, split at spaces)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cli=${1:-build-bench/moro-cli}
@@ -12,6 +13,7 @@ counts=${COUNTS:-"100000 1000000"}
 commands=${COMMANDS:-"jacobian rank fk"}
 format=${FORMAT:-json}
 seed=${SEED:-1}
+read -r -a extra <<<"${EXTRA:-}"
 [[ -x /usr/bin/time ]] || { echo "needs GNU time: apt-get install -y time" >&2; exit 2; }
 [[ -x $cli ]] || { echo "no executable $cli (build with cmake --build build-bench)" >&2; exit 2; }
 dof=$(grep -c 'type:' "$robot")
@@ -44,7 +46,7 @@ for cmd in $commands; do
     input=$(gen "$n")
     log="$work/time-$cmd-$n.log"
     # Output goes through a pipe to wc (a 1M-line Jacobian stream is ~0.9 GB of JSON).
-    lines=$( (/usr/bin/time -v "$cli" "$cmd" "$robot" --format="$format" <"$input" 2>"$log" ||
+    lines=$( (/usr/bin/time -v "$cli" "$cmd" "$robot" --format="$format" ${extra[@]+"${extra[@]}"} <"$input" 2>"$log" ||
       echo "failed" >&2) | wc -l)
     grep -q 'Exit status: 0' "$log" || { echo "$cmd failed:"; tail -5 "$log"; exit 1; }
     [[ $lines -eq $n ]] || { echo "$cmd: expected $n output lines, got $lines" >&2; exit 1; }

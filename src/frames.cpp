@@ -32,10 +32,16 @@ void change_frame(JacobianFrame frame, const Eigen::Matrix3d& R, const Eigen::Ve
   switch (frame) {
     case JacobianFrame::World:
       return;
-    case JacobianFrame::Local:
-      J.topRows<3>() = R.transpose() * J.topRows<3>();
-      J.bottomRows<3>() = R.transpose() * J.bottomRows<3>();
+    case JacobianFrame::Local: {
+      // Column by column with fixed-size temporaries: a 3 x n product would allocate per call.
+      const Eigen::Matrix3d Rt = R.transpose();
+      for (Eigen::Index c = 0; c < J.cols(); ++c) {
+        const Eigen::Vector3d v = J.col(c).head<3>(), w = J.col(c).tail<3>();
+        J.col(c).head<3>().noalias() = Rt * v;
+        J.col(c).tail<3>().noalias() = Rt * w;
+      }
       return;
+    }
     case JacobianFrame::Spatial:
       // The velocity of the body point passing through the world origin: v - w x (p - 0).
       for (Eigen::Index c = 0; c < J.cols(); ++c) {

@@ -56,8 +56,8 @@ void add_jacobian(CLI::App& app, Registry& registry) {
   registry.push_back({sub, [o]() {
                         JacobianCmd cmd(load(o->common));
                         cmd.frame = resolve_frame(o->target);
-                        cmd.header = "J (tool origin; " +
-                                     describe_frame(cmd.frame, Target::tool()) + "):\n";
+                        cmd.header =
+                            "J (tool origin; " + describe_frame(cmd.frame, Target::tool()) + "):\n";
                         cmd.p = o->common.precision;
                         run_stream(o->common, cmd.robot, cmd);
                       }});

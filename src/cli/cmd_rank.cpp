@@ -102,8 +102,8 @@ struct RankCmd : StreamHooks {
   // ellipsoids are shown).
   void compute(const Input& in, Record& r) const {
     const bool lost = !json || directions_json;
-    r.a.compute(in.q, lost || ellipsoid ? TaskAnalysis::Needs::Vectors
-                                        : TaskAnalysis::Needs::Values);
+    r.a.compute(in.q,
+                lost || ellipsoid ? TaskAnalysis::Needs::Vectors : TaskAnalysis::Needs::Values);
     r.info = r.a.info();
     r.sigma_min = r.a.sigma_min();
     r.inverse_condition = r.a.inverse_condition();
@@ -113,8 +113,7 @@ struct RankCmd : StreamHooks {
       const Eigen::Index k = sv.size();
       r.velocity_axes = r.a.U().leftCols(k) * sv.asDiagonal();
       const Eigen::Index bounded = std::min<Eigen::Index>(r.a.rank(), k);
-      r.force_axes =
-          r.a.U().leftCols(bounded) * sv.head(bounded).cwiseInverse().asDiagonal();
+      r.force_axes = r.a.U().leftCols(bounded) * sv.head(bounded).cwiseInverse().asDiagonal();
     }
   }
 
@@ -167,8 +166,8 @@ struct RankCmd : StreamHooks {
              format_matrix(r.velocity_axes, s.names, labels("e", k), p);
       out += "force ellipsoid (principal axes: U columns over sigma";
       if (bounded < k)
-        out += "; e" + std::to_string(bounded + 1) + (bounded + 1 < k ? "..e" + std::to_string(k) : "") +
-               " unbounded";
+        out += "; e" + std::to_string(bounded + 1) +
+               (bounded + 1 < k ? "..e" + std::to_string(k) : "") + " unbounded";
       out += "):\n";
       if (bounded > 0) out += format_matrix(r.force_axes, s.names, labels("e", bounded), p);
     }

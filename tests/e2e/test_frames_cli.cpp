@@ -64,16 +64,16 @@ TEST(FrameCli, LocalJacobianOfTheTwoLinkArm) {
   // Tool axes (x along link 2): v = [a1 sin q2, 0; a1 cos q2 + a2, a2], w_z = [1, 1].
   const json j = one(run_cli(
       {"jacobian", moro::test::temp_file(kArm23), "--q=0.3,0.7", "--frame=local", "-f", "json"}));
-  const double expected[6][2] = {{2 * std::sin(0.7), 0}, {2 * std::cos(0.7) + 3, 3}, {0, 0},
-                                 {0, 0},                  {0, 0},                     {1, 1}};
+  const double expected[6][2] = {
+      {2 * std::sin(0.7), 0}, {2 * std::cos(0.7) + 3, 3}, {0, 0}, {0, 0}, {0, 0}, {1, 1}};
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 2; ++c) EXPECT_NEAR(j["J"][r][c].get<double>(), expected[r][c], 1e-14);
 }
 
 TEST(FrameCli, RankInverseConditionAndEllipsoids) {
   const std::string arm = moro::test::temp_file(kArm23);
-  const json j = one(
-      run_cli({"rank", arm, "--q=0,pi/2", "--task=vx,vy", "--ellipsoid", "--format=json"}));
+  const json j =
+      one(run_cli({"rank", arm, "--q=0,pi/2", "--task=vx,vy", "--ellipsoid", "--format=json"}));
   Eigen::Matrix2d J;
   J << -3, -3, 2, 0;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(J * J.transpose());  // ascending

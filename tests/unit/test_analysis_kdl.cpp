@@ -216,9 +216,8 @@ TEST(FramesVsKdl, LocalAndSpatialOnRandomRobots) {
       KDL::changeBase(hybrid, pose.M.Inverse(), local);
       KDL::changeRefPoint(hybrid, -pose.p, spatial);
       const double scale = 1 + pose.p.Norm() + robot.base().translation().norm();
-      for (const auto& [frame, kdl] :
-           {std::pair{moro::JacobianFrame::Local, &local},
-            std::pair{moro::JacobianFrame::Spatial, &spatial}}) {
+      for (const auto& [frame, kdl] : {std::pair{moro::JacobianFrame::Local, &local},
+                                       std::pair{moro::JacobianFrame::Spatial, &spatial}}) {
         moro::Jacobian J(6, n);
         moro::jacobian(robot, f, t, frame, J);
         EXPECT_LT((J.leftCols(links) - kdl->data).cwiseAbs().maxCoeff(), 1e-12 * scale)

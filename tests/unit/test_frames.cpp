@@ -102,8 +102,8 @@ TEST(Frames, SpatialScaleIsSampledInTheSpatialFrame) {
   const Robot robot(js, "far", Eigen::Isometry3d(Eigen::Translation3d(100, 0, 0)));
   const moro::Task task = moro::parse_task("vx,vy");
   moro::TaskAnalysis spatial(robot, task, moro::Target::tool(), JacobianFrame::Spatial, {}, 16);
-  const moro::TaskScale s = moro::task_scale(robot, task, moro::Target::tool(), 16, 0x5eed,
-                                             JacobianFrame::Spatial);
+  const moro::TaskScale s =
+      moro::task_scale(robot, task, moro::Target::tool(), 16, 0x5eed, JacobianFrame::Spatial);
   EXPECT_EQ(spatial.scale().linear, s.linear);
   EXPECT_GT(s.linear, 90);  // the longest column |p x z| about the world origin
   EXPECT_EQ(spatial.rank_max(), 2);
