@@ -20,8 +20,7 @@ namespace {
 struct JacobianDotOptions {
   CommonOptions common;
   TargetOptions target;
-  std::string qd;
-  std::string frame = "world";  // local to this command until the common groups gain --frame
+  std::string qd;  // --frame is in the target options
 };
 
 struct JacobianDotCmd : StreamHooks {
@@ -45,7 +44,7 @@ struct JacobianDotCmd : StreamHooks {
   JacobianDotCmd(const JacobianDotOptions& o, Robot r)
       : robot(std::move(r)),
         t(resolve_target(robot, o.target, false)),
-        frame(parse_frame_option(o.frame)),
+        frame(resolve_frame(o.target)),
         unit(joint_unit(robot, o.common.deg)),
         deg(o.common.deg),
         p(o.common.precision) {
@@ -56,14 +55,6 @@ struct JacobianDotCmd : StreamHooks {
       w.key("frame").value(frame_name(frame));
       if (!t.is_tool) w.key("link").value(t.link).key("point").vector(t.point);
     });
-  }
-
-  static JacobianFrame parse_frame_option(const std::string& text) {
-    try {
-      return parse_frame(text);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--frame: ") + e.what());
-    }
   }
 
   InputKeys keys() const {
@@ -107,18 +98,7 @@ struct JacobianDotCmd : StreamHooks {
          format_matrix(r.Jdot_qd, row_labels(), {}, p) + "\n";
   }
 
-  std::string axes() const {
-    switch (frame) {
-      case JacobianFrame::Local:
-        return t.is_tool ? "axes of the tool frame (local)"
-                         : "axes of frame {" + std::to_string(t.link) + "} (local)";
-      case JacobianFrame::Spatial:
-        return "world axes, reference point the world origin (spatial)";
-      case JacobianFrame::World:
-        break;
-    }
-    return "world axes";
-  }
+  std::string axes() const { return describe_frame(frame, t); }
 };
 }  // namespace
 
@@ -133,10 +113,6 @@ void add_jacobian_dot(CLI::App& app, Registry& registry) {
                   "joint velocity, n comma-separated rates (rad/s revolute, length/s prismatic; "
                   "deg/s with --deg); the same for every configuration, unless a stdin line gives "
                   "its own");
-  sub->add_option("--frame", o->frame,
-                  "world (world axes at the target), local (the target's axes) or spatial (world "
-                  "axes, reference point the world origin)")
-      ->capture_default_str();
   sub->footer(
       "Jdot = dJ/dt at (q, qd), J the 6 x n Jacobian of the tool origin (default) or of the point\n"
       "--link=K --point=X,Y,Z / --com=K, in --frame; Jdot qd is the bias acceleration in\n"

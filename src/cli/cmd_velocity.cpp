@@ -31,6 +31,7 @@ struct Velocity : StreamHooks {
   Robot robot;
   Target t;
   Task task;
+  JacobianFrame frame;
   std::optional<Eigen::VectorXd> qd_option;  // as given
   Eigen::VectorXd unit;                      // rad(/s) per given unit
   std::vector<std::string> names;
@@ -43,12 +44,18 @@ struct Velocity : StreamHooks {
       : robot(std::move(r)),
         t(resolve_target(robot, o.target, false)),
         task(resolve_task(o.task)),
+        frame(resolve_frame(o.target)),
         unit(joint_unit(robot, o.common.deg)),
         names(task.names()),
         deg(o.common.deg),
         p(o.common.precision) {
     if (!o.qd.empty()) qd_option = parse_vector_option(o.qd, "--qd", robot.dof(), "joint rates");
     orientation = resolve_orientation(o.orientation, t);
+    if (orientation && frame != JacobianFrame::World)
+      throw UsageError(
+          "--orientation: expected --frame=world (J_A is defined from the world-axes "
+          "Jacobian), got --frame=" +
+          std::string(frame_name(frame)));
     if (!qd_option && !o.common.q.empty())
       throw UsageError("--qd: expected joint rates with --q (per-record \"qd\" only on stdin)");
   }
@@ -61,7 +68,7 @@ struct Velocity : StreamHooks {
   }
 
   Record make_record() const {
-    return {TaskJacobian(robot, task), nullptr, Eigen::VectorXd(), Eigen::Vector3d::Zero(),
+    return {TaskJacobian(robot, task, frame), nullptr, Eigen::VectorXd(), Eigen::Vector3d::Zero(),
             AnalyticalAt(robot)};
   }
 
@@ -79,6 +86,7 @@ struct Velocity : StreamHooks {
   void write_json(const Input&, const Record& r, JsonWriter& w) const {
     w.key("qd").vector(*r.qd_given).key("task").strings(names);
     write_target(w, t);
+    w.key("frame").value(frame_name(frame));
     w.key("position").vector(r.position);
     if (orientation) write_orientation_json(w, *orientation, r.an.a, false);
     w.key("v");
@@ -88,7 +96,8 @@ struct Velocity : StreamHooks {
   void write_table(const Input&, const Record& r, std::string& s) const {
     if (orientation) return orientation_write_table(r, s);
     s += "velocity of the " + describe_target(t, p) + " for qd = " + format_vector(*r.qd_given, p) +
-         (deg ? " (deg/s)" : "") + ", world axes:\n" + format_matrix(r.v, names, {}, p) + "\n";
+         (deg ? " (deg/s)" : "") + " (" + describe_frame(frame, t) + "):\n" +
+         format_matrix(r.v, names, {}, p) + "\n";
   }
 
   // --orientation: phi, then v with rows dphi1..dphi3 for wx..wz, or why there is none.
@@ -116,10 +125,12 @@ void add_velocity(CLI::App& app, Registry& registry) {
                          "v = J_A qd: rows wx,wy,wz become the rates dphi1..dphi3 (tool only)");
   sub->footer(
       "v (vx,vy,vz) is the velocity of the tool origin or of the point, w (wx,wy,wz) the angular\n"
-      "velocity of its link, in world axes; --task picks and orders the rows. On stdin a line\n"
+      "velocity of its link, in world axes (--frame=local: the axes of the frame the target is\n"
+      "fixed to; --frame=spatial: v of the body point at the world origin); --task picks and\n"
+      "orders the rows. On stdin a line\n"
       "{\"q\": [...], \"qd\": [...]} carries its own joint rates (then --qd is optional).\n"
-      "With --orientation the rows wx,wy,wz are the rates of phi (v = J_A qd); where E(phi) is\n"
-      "singular the record has representation_singular true and v null (exit 0).\n\n"
+      "With --orientation the rows wx,wy,wz are the rates of phi (v = J_A qd, --frame=world);\n"
+      "where E(phi) is singular the record has representation_singular true and v null.\n\n"
       "Examples:\n"
       "  moro-cli velocity robots/planar_2r.yaml --q=0,pi/2 --qd=1,0 --task=vx,vy\n"
       "  moro-cli velocity robots/puma560.yaml --q=0,0,0,0,0,0 --qd=0,1,0,0,0,0 --format=json\n"

@@ -103,6 +103,11 @@ IkSetup setup_velocity_ik(const IkOptions& o) {
   s.t = resolve_target(s.robot, o.target, false);
   s.task = resolve_task(o.task);
   s.orientation = resolve_orientation(o.orientation, s.t);
+  if (s.orientation && resolve_frame(o.target) != JacobianFrame::World)
+    throw UsageError(
+        "--orientation: expected --frame=world (J_A is defined from the world-axes "
+        "Jacobian), got --frame=" +
+        std::string(frame_name(resolve_frame(o.target))));
   const int n = s.robot.dof(), m = s.task.size();
   if (!o.v.empty()) s.v = parse_vector_option(o.v, "--v", m, "task velocity values");
   if (!s.v && !o.common.q.empty())
@@ -116,7 +121,7 @@ IkSetup setup_velocity_ik(const IkOptions& o) {
       throw UsageError("--damping: expected a finite lambda > 0, got '" + o.damping + "'");
   }
   if (!o.limits.empty()) opt.limits = parse_rate_limits(o.limits, n);
-  s.analysis.emplace(s.robot, s.task, s.t, TolerancePolicy{opt.sv_tol});
+  s.analysis.emplace(s.robot, s.task, s.t, resolve_frame(o.target), TolerancePolicy{opt.sv_tol});
   opt.rank_max = s.analysis->rank_max();
   s.names = s.task.names();
   s.scale = joint_unit(s.robot, o.common.deg).cwiseInverse();
@@ -182,6 +187,7 @@ struct VelocityIkCmd : StreamHooks {
     const VelocityIk& ik = r.ik;
     w.key("task").strings(s.names);
     if (!s.t.is_tool) write_target(w, s.t);
+    w.key("frame").value(frame_name(r.a.frame()));
     if (r.an) write_orientation_json(w, *s.orientation, r.an->a, false);
     if (r.representation_singular()) return write_singular_json(r, w);
     w.key("v").vector(*r.v).key("qd").vector(r.qd).key("achieved").vector(ik.achieved);
@@ -224,7 +230,8 @@ struct VelocityIkCmd : StreamHooks {
     tv.col(1) = ik.achieved;
     out += "velocity-ik (" + std::string(s.method) +
            (s.opt.damping ? ", lambda " + table_number(*s.opt.damping, p) : std::string()) +
-           ") for the " + describe_target(s.t, p) + ":\n";
+           ") for the " + describe_target(s.t, p) + " (" + describe_frame(r.a.frame(), s.t) +
+           "):\n";
     out += format_matrix(tv, r.an ? rate_row_names(s.task) : s.names, {"desired", "achieved"}, p);
     out += "joint velocity" + std::string(s.deg ? " (deg/s for revolute joints)" : "") + ":\n" +
            format_matrix(r.qd, joint_labels(n), {}, p);
