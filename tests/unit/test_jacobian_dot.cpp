@@ -17,6 +17,7 @@
 #include <kdl/jntarrayvel.hpp>
 #include <random>
 
+#include "kdl_chain.hpp"
 #include "moro/frames.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/jacobian_dot.hpp"
@@ -28,26 +29,8 @@ using moro::JacobianFrame;
 using moro::Robot;
 using moro::Target;
 
-KDL::Frame to_kdl(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d R = T.linear();
-  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                  R(2, 1), R(2, 2)),
-                    KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()));
-}
-
-// As tests/unit/test_analysis_kdl.cpp: base, joints 1..k (z motion, then the DH frame), tip.
-KDL::Chain kdl_chain(const Robot& r, int k, const KDL::Frame& tip) {
-  KDL::Chain c;
-  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(r.base())));
-  for (int i = 1; i <= k; ++i) {
-    const moro::DHJoint& j = r.joint(i);
-    const KDL::Joint joint(j.type == moro::JointType::Revolute ? KDL::Joint::RotZ
-                                                               : KDL::Joint::TransZ);
-    c.addSegment(KDL::Segment(joint, KDL::Frame::DH(j.a, j.alpha, j.d, j.theta)));
-  }
-  c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), tip));
-  return c;
-}
+using moro::test::kdl_chain;
+using moro::test::to_kdl;
 
 int representation(JacobianFrame frame) {
   switch (frame) {
