@@ -14,6 +14,7 @@ option(MORO_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(MORO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(MORO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(MORO_BUILD_URDF "Build moro-cli-urdf, the helper that reads URDF robot files (needs urdfdom)" ON)
+option(MORO_BUILD_PICTURES "Build moro-cli-map, the helper that draws map pictures (needs cairo)" ON)
 
 if(MORO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -27,6 +28,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(muparser REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 # The kinematics library: model, forward pass, Jacobians, analysis, robot-file loader.
 file(GLOB MORO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -34,7 +36,7 @@ add_library(moro STATIC ${MORO_LIB_SOURCES})
 target_include_directories(moro PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(moro::moro ALIAS moro)
-target_link_libraries(moro PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser)
+target_link_libraries(moro PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp muparser::muparser)
 
 # The command-line front end, one file per subcommand.
 file(GLOB MORO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
@@ -72,6 +74,22 @@ if(MORO_BUILD_URDF)
   target_link_libraries(moro-cli-urdf PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY}
                                               Eigen3::Eigen nlohmann_json::nlohmann_json)
   install(TARGETS moro-cli-urdf RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/moro-cli)
+endif()
+
+# Map pictures: a helper executable run by moro-cli only when a .png/.svg/.pdf is asked for, so
+# that moro-cli never links cairo (shared-only, with a long tail of libraries). Built next to
+# moro-cli, installed to libexec/moro-cli.
+if(MORO_BUILD_PICTURES)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+  if(NOT CAIRO_FOUND)
+    message(FATAL_ERROR "MORO_BUILD_PICTURES: cairo not found; install libcairo2-dev "
+                        "(scripts/install-deps.sh), or configure with -DMORO_BUILD_PICTURES=OFF")
+  endif()
+  file(GLOB MORO_PICTURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/picture/*.cpp)
+  add_executable(moro-cli-map ${MORO_PICTURE_SOURCES})
+  target_link_libraries(moro-cli-map PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+  install(TARGETS moro-cli-map RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/moro-cli)
 endif()
 
 include(cmake/install.cmake)

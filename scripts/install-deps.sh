@@ -3,13 +3,16 @@
 # Usage: scripts/install-deps.sh [--bench]   (--bench adds Google Benchmark, hyperfine, time)
 # Orocos KDL is always installed: the test suite uses it as an independent oracle. urdfdom
 # (liburdfdom-dev, with TinyXML and console_bridge) builds moro-cli-urdf, the URDF-input helper.
-# python3 reads back --format=csv with its csv module (tests/e2e/test_csv.cpp); pandoc writes the
+# cairo (libcairo2-dev, with DejaVu fonts for the text) builds moro-cli-map, the map-picture helper.
+# python3 reads back --format=csv with its csv module (tests/e2e/test_csv.cpp), and with numpy and
+# PyYAML is the oracle of the map and sweep tests; pandoc writes the
 # man page from docs/cli.md; man-db, zsh and fish let scripts/test_install.sh render it and load
 # each completion script in its own shell.
 set -euo pipefail
 pkgs=(build-essential cmake libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
       libmuparser-dev libgtest-dev libdragonbox-dev liborocos-kdl-dev
-      liburdfdom-dev python3 pandoc man-db zsh fish)
+      liburdfdom-dev pkg-config libcairo2-dev fonts-dejavu-core python3 python3-numpy python3-yaml pandoc
+      man-db zsh fish)
 if [[ "${1:-}" == "--bench" ]]; then pkgs+=(libbenchmark-dev hyperfine time); fi
 missing=()
 for p in "${pkgs[@]}"; do

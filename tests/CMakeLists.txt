@@ -33,3 +33,24 @@ if(MORO_E2E_TESTS)
   endif()
   gtest_discover_tests(moro_e2e_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# numpy is the independent oracle of the map and sweep tests (SVDs, quantiles), and PyYAML reads
+# the robot tables there: a Python 3 with both is required, so the oracle cannot vanish silently
+# (scripts/install-deps.sh installs python3-numpy and python3-yaml). Debian's /usr/bin/python3 is
+# preferred over one earlier on the PATH (a pyenv or venv without them).
+find_program(MORO_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT MORO_PYTHON3)
+  find_program(MORO_PYTHON3 NAMES python3 REQUIRED)
+endif()
+execute_process(COMMAND ${MORO_PYTHON3} -c "import numpy, yaml" RESULT_VARIABLE MORO_PYTHON_OK
+                OUTPUT_QUIET ERROR_QUIET)
+if(NOT MORO_PYTHON_OK EQUAL 0)
+  message(FATAL_ERROR "${MORO_PYTHON3} lacks numpy or yaml: install python3-numpy python3-yaml "
+                      "(scripts/install-deps.sh)")
+endif()
+if(TARGET moro_e2e_tests)
+  target_compile_definitions(moro_e2e_tests PRIVATE MORO_PYTHON3="${MORO_PYTHON3}")
+  if(TARGET moro-cli-map)
+    add_dependencies(moro_e2e_tests moro-cli-map)  # found next to moro-cli
+  endif()
+endif()

@@ -1,7 +1,5 @@
 // moro-cli singularities: check configurations for singularity (--q or stdin), or search the
 // joint space for the arm's singular families (--search). See docs/singularities.md.
-#include <unistd.h>
-
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +8,7 @@
 #include "colour.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
+#include "progress.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
 #include "moro/singularities.hpp"
@@ -176,17 +175,6 @@ void run_check(const SingularityCliOptions& o) {
   run_stream(o.common, cmd.s.robot, cmd);
 }
 
-void progress_bar(double fraction) {
-  const int width = 30, done = static_cast<int>(fraction * width + 0.5);
-  if (fraction >= 1.0) {
-    std::fputs("\r\033[K", stderr);
-  } else {
-    std::fprintf(stderr, "\rsearching [%.*s%*s] %3d%%", done, "##############################",
-                 width - done, "", static_cast<int>(fraction * 100));
-  }
-  std::fflush(stderr);
-}
-
 void write_family_json(JsonWriter& w, const Robot& robot, const SingularFamily& f, bool deg,
                        const std::vector<std::string>& rows, bool verbose) {
   w.begin_object().key("description").value(describe(robot, f, deg));
@@ -293,7 +281,7 @@ void run_search(const SingularityCliOptions& o) {
   so.singularity = singularity_options(robot, o);
   so.samples = o.samples;
   so.seed = o.seed;
-  if (isatty(STDERR_FILENO)) so.progress = progress_bar;
+  so.progress = terminal_progress("searching");
   const auto t0 = std::chrono::steady_clock::now();
   const SearchResult r = search_singularities(robot, so);
   const double seconds =

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -117,6 +118,28 @@ HelperRun run_helper(const std::string& exe, const std::vector<std::string>& arg
   }
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return run;
+}
+
+namespace {
+std::vector<std::string> helper_dirs() {
+  if (const char* dir = std::getenv("MORO_CLI_HELPER_DIR"); dir && *dir) return {dir};
+  std::string exe(4096, '\0');
+  const ssize_t n = ::readlink("/proc/self/exe", exe.data(), exe.size());
+  if (n <= 0) return {};
+  exe.resize(static_cast<size_t>(n));
+  const std::string dir = exe.substr(0, exe.rfind('/'));
+  return {dir, dir + "/../libexec/moro-cli"};
+}
+}  // namespace
+
+std::string find_helper(const std::string& name, std::string* searched) {
+  if (searched) searched->clear();
+  for (const std::string& dir : helper_dirs()) {
+    const std::string exe = dir + "/" + name;
+    if (::access(exe.c_str(), X_OK) == 0) return exe;
+    if (searched) *searched += (searched->empty() ? "" : ", ") + dir;
+  }
+  return "";
 }
 
 }  // namespace moro::cli

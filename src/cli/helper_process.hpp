@@ -19,4 +19,9 @@ struct HelperRun {
 HelperRun run_helper(const std::string& exe, const std::vector<std::string>& args,
                      const std::string& input);
 
+// The path of helper executable `name` (e.g. "moro-cli-urdf"): in $MORO_CLI_HELPER_DIR alone if
+// that is set, else next to the running moro-cli, then in <its dir>/../libexec/moro-cli (an
+// install). Empty if it is in none; `searched` (if given) then lists the directories looked in.
+std::string find_helper(const std::string& name, std::string* searched = nullptr);
+
 }  // namespace moro::cli

@@ -138,6 +138,9 @@ int main(int argc, char** argv) {
   add_velocity(app, registry);
   add_velocity_ik(app, registry);
   add_singularities(app, registry);
+  add_map(app, registry);
+  add_sweep(app, registry);
+  add_merge(app, registry);
   add_convert(app, registry);
   add_check(app, registry);
   add_diff(app, registry);

@@ -1,7 +1,5 @@
 #include "robot_source.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -20,27 +18,13 @@ namespace {
 
 constexpr const char* kHelper = "moro-cli-urdf";
 
-// Where moro-cli-urdf may be: $MORO_CLI_HELPER_DIR alone if set, else next to the running
-// executable, then <exe dir>/../libexec/moro-cli (an install).
-std::vector<std::string> helper_dirs() {
-  if (const char* dir = std::getenv("MORO_CLI_HELPER_DIR"); dir && *dir) return {dir};
-  std::string exe(4096, '\0');
-  const ssize_t n = ::readlink("/proc/self/exe", exe.data(), exe.size());
-  if (n <= 0) return {};
-  exe.resize(static_cast<size_t>(n));
-  const std::string dir = exe.substr(0, exe.rfind('/'));
-  return {dir, dir + "/../libexec/moro-cli"};
-}
-
-std::string find_helper() {
+std::string find_urdf_helper() {
   std::string searched;
-  for (const std::string& dir : helper_dirs()) {
-    const std::string exe = dir + "/" + kHelper;
-    if (::access(exe.c_str(), X_OK) == 0) return exe;
-    searched += (searched.empty() ? "" : ", ") + dir;
-  }
-  throw RobotFileError(std::string("URDF input needs the helper ") + kHelper + " (not found in " +
-                       searched + "): build it with urdfdom (liburdfdom-dev)");
+  const std::string exe = find_helper(kHelper, &searched);
+  if (exe.empty())
+    throw RobotFileError(std::string("URDF input needs the helper ") + kHelper + " (not found in " +
+                         searched + "): build it with urdfdom (liburdfdom-dev)");
+  return exe;
 }
 
 Eigen::Isometry3d pose_3x4(const nlohmann::json& rows) {
@@ -61,7 +45,7 @@ std::string urdf_helper_json(const std::string& text, const std::string& source,
   std::vector<std::string> args{"--source", source};
   if (!base_link.empty()) args.insert(args.end(), {"--base-link", base_link});
   if (!tip_link.empty()) args.insert(args.end(), {"--tip-link", tip_link});
-  const std::string helper = find_helper();
+  const std::string helper = find_urdf_helper();
   const HelperRun run = run_helper(helper, args, text);
   std::string message = run.err.substr(0, run.err.find('\n'));
   if (message.empty())

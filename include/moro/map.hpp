@@ -1,0 +1,69 @@
+// Maps of a measure of the task Jacobian over two joints, the others fixed (docs/maps.md): the
+// grid of values, and the singular set in it as segments, found by contouring a signed indicator
+// of singularity on the grid and refined onto the set along the cell edges.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "moro/task_analysis.hpp"
+
+namespace moro {
+
+// What a map shows at each cell, from the one SVD of the task Jacobian there (TaskAnalysis):
+// manipulability (product of the m singular values, 0 where m > n or rank < m), sigma-min
+// (sigma_{rank_max}), inverse-condition (sigma_min(m,n) / sigma_max, 0 at rank < min(m, n)),
+// condition (its inverse; NaN, i.e. undefined, where infinite), rank (the numerical rank).
+enum class MapMeasure { Manipulability, SigmaMin, InverseCondition, Condition, Rank };
+
+// "manipulability", "sigma-min", "inverse-condition", "condition" or "rank". Throws
+// std::invalid_argument "expected manipulability, sigma-min, inverse-condition, condition or
+// rank, got '...'".
+MapMeasure parse_map_measure(const std::string& text);
+const char* map_measure_name(MapMeasure m);
+// The measure at the analysis' last compute() (NaN where undefined).
+double map_measure_value(const TaskAnalysis& a, MapMeasure m);
+
+// One axis of a map: joint `joint` (0-based) at `points` >= 2 values from lo to hi, end points
+// included: value(k) = lo + (hi - lo) k / (points - 1), exactly hi at k = points - 1.
+struct MapAxis {
+  int joint = 0;
+  double lo = 0, hi = 0;  // rad (revolute) or length units (prismatic)
+  int points = 200;
+  double value(int k) const;
+};
+
+struct MapSpec {
+  MapAxis x, y;       // x: the columns j, y: the rows i (two different joints)
+  Eigen::VectorXd q;  // n values: where the other joints are fixed (rad / length units)
+  MapMeasure measure = MapMeasure::Manipulability;
+};
+
+// A straight piece of the singular set inside one grid cell, in axis units (rad / length).
+struct MapSegment {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// Rows [row_begin, row_end) of a map. values[(i - row_begin) * x.points + j] is the measure at
+// (x.value(j), y.value(i)), NaN where undefined. `singular` is the singular set in the cells
+// whose lower row i is in [row_begin, row_end) and i + 1 < y.points, cell by cell in row-major
+// order: so the rows of a map cut into parts give, concatenated in row order, exactly the values
+// and segments of the whole map.
+struct MapRows {
+  int row_begin = 0, row_end = 0;
+  std::vector<double> values;
+  std::vector<MapSegment> singular;
+};
+
+// Computes rows [row_begin, row_end) of `spec` with copies of `prototype` (its robot, task,
+// target, frame and tolerance) on `threads` threads; the result does not depend on `threads`.
+// Throws std::invalid_argument on a bad spec (same joint twice, joint out of range, points < 2,
+// q of the wrong size, rows out of range). `progress` (if set) is called from the calling
+// thread with the fraction of rows done.
+MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_begin,
+                    int row_end, int threads = 1,
+                    const std::function<void(double)>& progress = {});
+
+}  // namespace moro
