@@ -18,6 +18,11 @@ find_package(urdfdom CONFIG REQUIRED)
 target_include_directories(moro_unit_tests PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(moro_unit_tests PRIVATE ${urdfdom_LIBRARIES})
 gtest_discover_tests(moro_unit_tests DISCOVERY_TIMEOUT 60)
+# The test files are compiled in batches (unity build): most of a test file's compile time is
+# gtest's and Eigen's templates, instantiated once per batch instead of once per file. Test
+# code is built at -O1: the code under test keeps the build type's flags.
+set_target_properties(moro_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+target_compile_options(moro_unit_tests PRIVATE -O1)
 
 # End-to-end tests run the built moro-cli as a user would.
 file(GLOB MORO_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
@@ -32,6 +37,9 @@ if(MORO_E2E_TESTS)
     add_dependencies(moro_e2e_tests moro-cli-urdf)  # found next to moro-cli
   endif()
   gtest_discover_tests(moro_e2e_tests DISCOVERY_TIMEOUT 60)
+  set_target_properties(moro_e2e_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set_source_files_properties(e2e/run_cli.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  target_compile_options(moro_e2e_tests PRIVATE -O1)
 endif()
 
 # numpy is the independent oracle of the map and sweep tests (SVDs, quantiles), and PyYAML reads

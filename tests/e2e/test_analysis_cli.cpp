@@ -10,6 +10,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_analysis_cli {
+
 namespace {
 using moro::test::run_cli;
 using nlohmann::json;
@@ -300,3 +303,5 @@ TEST(AnalysisCli, ErrorsAreOneLineWithTheContractExitCode) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_analysis_cli

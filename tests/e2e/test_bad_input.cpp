@@ -9,6 +9,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_bad_input {
+
 namespace {
 using moro::test::error_problems;
 using moro::test::run_cli;
@@ -290,3 +293,5 @@ TEST(BadInput, SeededHostileStreamsStopAtTheFirstBadLine) {
     }
   }
 }
+
+}  // namespace unity_test_bad_input

@@ -9,6 +9,9 @@
 
 #include "e2e/run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_check {
+
 namespace {
 
 using moro::test::error_problems;
@@ -193,3 +196,5 @@ TEST(CheckCli, MalformedUrdfIsOneLineExit3) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_check

@@ -14,6 +14,9 @@
 
 #include "e2e/run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_colour {
+
 namespace {
 
 using moro::test::robot;
@@ -138,3 +141,5 @@ TEST(Progress, SearchShowsAProgressLineOnATerminalOnly) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_colour

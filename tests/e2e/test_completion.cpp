@@ -9,6 +9,9 @@
 
 #include "e2e/run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_completion {
+
 namespace {
 
 using moro::test::lines;
@@ -71,3 +74,5 @@ TEST(Completion, UnknownShellIsAUsageError) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_completion

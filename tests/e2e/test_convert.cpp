@@ -12,6 +12,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_convert {
+
 namespace {
 using moro::test::run_cli;
 using nlohmann::json;
@@ -175,7 +178,7 @@ TEST(Convert, RandomArmsKeepPoseJacobianNamesLimitsAndComThroughEveryForm) {
 // same for check.
 TEST(Convert, UnwritableStdoutIsAnError) {
   const std::string puma = moro::test::robot("puma560.yaml");
-  for (const std::string cmd : {std::string(MORO_CLI) + " convert " + puma + " --to=urdf",
+  for (const std::string& cmd : {std::string(MORO_CLI) + " convert " + puma + " --to=urdf",
                                 std::string(MORO_CLI) + " check " + puma}) {
     const int status = std::system((cmd + " >/dev/full 2>/dev/null").c_str());
     ASSERT_TRUE(WIFEXITED(status)) << cmd;
@@ -198,3 +201,5 @@ TEST(Convert, ChainErrorsNameTheUrdfLine) {
   EXPECT_EQ(r.err, "moro-cli: error: " + urdf +
                        ":2: joint 1 (j1) limits: expected lower <= upper, got [2, 1]\n");
 }
+
+}  // namespace unity_test_convert

@@ -10,6 +10,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_core_cli {
+
 namespace {
 using moro::test::lines;
 using moro::test::run_cli;
@@ -348,3 +351,5 @@ TEST(CoreCli, HelpOfEverySubcommandHasExamples) {
                                                                         << r.out;
   }
 }
+
+}  // namespace unity_test_core_cli

@@ -13,6 +13,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_csv {
+
 namespace {
 using moro::test::run_cli;
 using nlohmann::json;
@@ -231,3 +234,5 @@ TEST(Csv, SearchHasNoRows) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_csv

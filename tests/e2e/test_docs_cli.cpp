@@ -21,6 +21,9 @@
 #include "e2e/run_cli.hpp"
 #include "markdown_anchor.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_docs_cli {
+
 namespace {
 
 using moro::test::lines;
@@ -454,3 +457,5 @@ TEST(DocsCli, LinksPointToExistingFilesAndHeadings) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_docs_cli

@@ -14,6 +14,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_expect {
+
 namespace {
 using moro::test::error_problems;
 using moro::test::lines;
@@ -279,3 +282,5 @@ TEST(Diff, SameAndDifferentFiles) {
   EXPECT_EQ(error_problems(run_cli({"diff", a, bad}), 4, {bad + ":1:"}), "");
 }
 }  // namespace
+
+}  // namespace unity_test_expect

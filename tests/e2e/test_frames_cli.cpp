@@ -9,6 +9,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_frames_cli {
+
 namespace {
 using moro::test::run_cli;
 using nlohmann::json;
@@ -103,3 +106,5 @@ TEST(FrameCli, RankInverseConditionAndEllipsoids) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_frames_cli

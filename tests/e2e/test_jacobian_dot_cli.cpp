@@ -8,6 +8,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_jacobian_dot_cli {
+
 namespace {
 using moro::test::error_problems;
 using moro::test::lines;
@@ -170,3 +173,5 @@ TEST_F(JacobianDotCli, BadInputs) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_jacobian_dot_cli

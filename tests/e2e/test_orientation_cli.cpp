@@ -11,6 +11,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_orientation_cli {
+
 namespace {
 using moro::test::run_cli;
 using nlohmann::json;
@@ -102,3 +105,5 @@ TEST(OrientationCli, OnlyTheToolTarget) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_orientation_cli

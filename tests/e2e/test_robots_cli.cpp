@@ -9,6 +9,9 @@
 #include "moro/robot_file.hpp"
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_robots_cli {
+
 using moro::test::run_cli;
 
 namespace {
@@ -64,3 +67,5 @@ TEST(RobotsCli, Ur5ZeroAndQuarterTurnInDegrees) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_robots_cli

@@ -8,6 +8,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_singularities_cli {
+
 using moro::test::run_cli;
 using nlohmann::json;
 
@@ -186,3 +189,5 @@ TEST(SingularitiesCli, TableWordingSingularAndPlural) {
   EXPECT_EQ(p.out.find(" 1 points"), std::string::npos) << p.out;
   EXPECT_EQ(p.out.find(" 1 starts"), std::string::npos) << p.out;
 }
+
+}  // namespace unity_test_singularities_cli

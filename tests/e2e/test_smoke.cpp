@@ -6,6 +6,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_smoke {
+
 using moro::test::run_cli;
 
 TEST(CliSmoke, Planar2RJacobianMatchesClosedForm) {
@@ -28,3 +31,5 @@ TEST(CliSmoke, MissingRobotFileIsExit3WithEmptyStdout) {
   EXPECT_TRUE(r.out.empty());
   EXPECT_EQ(r.err.rfind("moro-cli: error: /nonexistent/robot.yaml", 0), 0u) << r.err;
 }
+
+}  // namespace unity_test_smoke

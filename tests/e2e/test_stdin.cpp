@@ -11,6 +11,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_stdin {
+
 namespace {
 using moro::test::error_problems;
 using moro::test::lines;
@@ -170,3 +173,5 @@ TEST(Stdin, ResultsFlowBeforeTheInputEnds) {
   ASSERT_EQ(lines(got).size(), 1u) << got;
   EXPECT_EQ(json::parse(lines(got)[0]).at("q"), json::parse("[0,0]"));
 }
+
+}  // namespace unity_test_stdin

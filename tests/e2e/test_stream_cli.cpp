@@ -13,6 +13,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_stream_cli {
+
 namespace {
 using moro::test::error_problems;
 using moro::test::lines;
@@ -243,7 +246,9 @@ TEST(StreamCli, RankRecordsAreSmallWithTokensNotSentences) {
   const auto ls = lines(r.out);
   ASSERT_EQ(ls.size(), 2u);
   std::function<void(const json&)> short_strings = [&](const json& j) {
-    if (j.is_string()) EXPECT_LE(j.get<std::string>().size(), 16u) << j;
+    if (j.is_string()) {
+      EXPECT_LE(j.get<std::string>().size(), 16u) << j;
+    }
     if (j.is_structured())
       for (const auto& v : j) short_strings(v);
   };
@@ -269,3 +274,5 @@ TEST(StreamCli, RankRecordsAreSmallWithTokensNotSentences) {
     ++count;
   EXPECT_EQ(count, 1u);
 }
+
+}  // namespace unity_test_stream_cli

@@ -11,6 +11,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_summary {
+
 namespace {
 using moro::test::lines;
 using moro::test::run_cli;
@@ -134,3 +137,5 @@ TEST(Summary, EveryStreamingCommandCountsItsRecords) {
     EXPECT_EQ(json::parse(r.out).at("summary").at("count"), s.records) << cmd;
   }
 }
+
+}  // namespace unity_test_summary

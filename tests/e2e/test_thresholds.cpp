@@ -12,6 +12,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_thresholds {
+
 namespace {
 using moro::test::error_problems;
 using moro::test::lines;
@@ -129,3 +132,5 @@ TEST(Thresholds, LimitsMustBePositiveFiniteNumbers) {
   const auto alone = run_cli({"singularities", k2R, "--q=0,1", "--fail-on-violation"});
   EXPECT_EQ(error_problems(alone, 2, {"--fail-on-violation", "--max-condition"}), "");
 }
+
+}  // namespace unity_test_thresholds

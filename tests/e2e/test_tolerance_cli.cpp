@@ -13,6 +13,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_tolerance_cli {
+
 using moro::test::run_cli;
 using nlohmann::json;
 
@@ -161,3 +164,5 @@ TEST(ToleranceCli, RobotOnStdinAndMisspeltSubcommands) {
   EXPECT_EQ(moro::test::error_problems(run_cli({"rnak", "x"}), 2, {"'rnak'", "did you mean rank?"}),
             "");
 }
+
+}  // namespace unity_test_tolerance_cli

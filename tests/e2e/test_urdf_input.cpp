@@ -17,6 +17,9 @@
 #include "moro/robot_text.hpp"
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_urdf_input {
+
 using moro::test::error_problems;
 using moro::test::run_cli;
 
@@ -476,3 +479,5 @@ TEST(UrdfInput, LongLinkNamesDoNotStallTheSuggestion) {
                          "", 20);
   EXPECT_EQ(error_problems(r, 2, {"--tip-link: expected a link of"}), "");
 }
+
+}  // namespace unity_test_urdf_input

@@ -10,6 +10,9 @@
 #include "moro/kinematics.hpp"
 #include "moro/task_analysis.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_analysis {
+
 namespace {
 using moro::DHJoint;
 using moro::JointType;
@@ -334,3 +337,5 @@ TEST(RankMax, IndependentOfTheLengthUnit) {
                 .rank_max,
             2);
 }
+
+}  // namespace unity_test_analysis

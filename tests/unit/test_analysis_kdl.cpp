@@ -20,6 +20,9 @@
 #include "moro/task_analysis.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_analysis_kdl {
+
 namespace {
 using moro::Robot;
 
@@ -212,3 +215,5 @@ TEST(FramesVsKdl, LocalAndSpatialOnRandomRobots) {
   }
 }
 }  // namespace
+
+}  // namespace unity_test_analysis_kdl

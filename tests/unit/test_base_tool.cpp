@@ -7,6 +7,9 @@
 #include "moro/kinematics.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_base_tool {
+
 namespace {
 using namespace moro::test;
 
@@ -129,3 +132,5 @@ TEST(BaseTool, RotationWithinToleranceIsAccepted) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_base_tool

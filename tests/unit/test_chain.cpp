@@ -12,6 +12,9 @@
 #include "moro/robot_file.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_chain {
+
 namespace {
 using namespace moro;
 using namespace moro::test;
@@ -378,3 +381,5 @@ TEST(Chain, ConventionRoundTrips) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_chain

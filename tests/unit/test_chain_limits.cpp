@@ -10,6 +10,9 @@
 #include "moro/robot_file.hpp"
 #include "moro/robot_text.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_chain_limits {
+
 namespace {
 using namespace moro;
 using Iso = Eigen::Isometry3d;
@@ -141,3 +144,5 @@ TEST(RobotText, XmlThatIsNotAUrdfIsNamedByItsRoot) {
         << e.what();
   }
 }
+
+}  // namespace unity_test_chain_limits

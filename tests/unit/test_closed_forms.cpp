@@ -6,6 +6,9 @@
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_closed_forms {
+
 namespace {
 using moro::DHJoint;
 using moro::JointType;
@@ -42,3 +45,5 @@ TEST(ClosedForm, Planar2RPositionAndJacobian) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_closed_forms

@@ -7,6 +7,9 @@
 
 #include "csv_writer.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_csv_writer {
+
 namespace {
 using moro::cli::append_csv_field;
 using moro::cli::CsvWriter;
@@ -54,3 +57,5 @@ TEST(CsvWriter, NullMatrixKeepsItsColumnsAndANewColumnIsAnError) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_csv_writer

@@ -14,6 +14,9 @@
 #include "markdown_anchor.hpp"
 #include "moro/robot_file.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_docs {
+
 namespace {
 std::vector<std::string> yaml_blocks(const std::string& path) {
   std::ifstream in(path);
@@ -194,3 +197,5 @@ TEST(Docs, NamedMarkdownFilesExist) {
     }
   }
 }
+
+}  // namespace unity_test_docs

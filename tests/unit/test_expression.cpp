@@ -5,6 +5,9 @@
 
 #include "moro/robot_file.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_expression {
+
 namespace {
 using moro::evaluate_expression;
 
@@ -136,3 +139,5 @@ TEST(Expression, DegreeContextRejectsRadianQuantities) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_expression

@@ -7,6 +7,9 @@
 #include "moro/kinematics.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_finite_differences {
+
 namespace {
 using namespace moro::test;
 
@@ -92,3 +95,5 @@ TEST(FiniteDifferences, WrongConfigurationSizeIsRejected) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_finite_differences

@@ -13,6 +13,9 @@
 #include "moro/task_analysis.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_frames {
+
 namespace {
 using moro::JacobianFrame;
 using moro::Robot;
@@ -139,3 +142,5 @@ TEST(RankMeasures, TwoLinkInverseConditionAndEllipsoidAxes) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_frames

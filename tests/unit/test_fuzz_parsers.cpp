@@ -18,6 +18,9 @@
 #include "moro/kinematics.hpp"
 #include "moro/robot_file.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_fuzz_parsers {
+
 namespace {
 
 const std::vector<std::string>& robot_seeds() {
@@ -468,3 +471,5 @@ TEST(FuzzParsers, ConfigurationGrammarPerRecordRates) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_fuzz_parsers

@@ -24,6 +24,9 @@
 #include "moro/kinematics.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_jacobian_dot {
+
 namespace {
 using moro::JacobianFrame;
 using moro::Robot;
@@ -172,3 +175,5 @@ TEST(JacobianDot, ZeroAtRestAndChecksSizes) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_jacobian_dot

@@ -12,6 +12,9 @@
 
 #include "json_writer.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_json_number {
+
 namespace {
 
 std::string reference(double v) {
@@ -96,3 +99,5 @@ TEST(JsonNumber, PrecisionUsesGeneralFormat) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_json_number

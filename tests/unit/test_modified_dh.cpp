@@ -21,6 +21,9 @@
 #include "moro/robot_file.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_modified_dh {
+
 namespace {
 using moro::JacobianFrame;
 using moro::Robot;
@@ -282,3 +285,5 @@ TEST(ModifiedDH, WrongConventionIsAnErrorAtItsPlace) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_modified_dh

@@ -13,6 +13,9 @@
 #include "unit/fd_reference.hpp"
 #include "unit/random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_orientation {
+
 namespace {
 
 using Eigen::AngleAxisd;
@@ -237,3 +240,5 @@ TEST(Orientation, GimbalLockIsARepresentationSingularityWithoutJA) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_orientation

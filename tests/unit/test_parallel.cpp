@@ -8,6 +8,9 @@
 
 #include "moro/parallel.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_parallel {
+
 namespace {
 
 TEST(Parallel, EveryItemOnceForAnyThreadCountAndChunk) {
@@ -60,3 +63,5 @@ TEST(Shard, RangesAreDisjointAndCoverForEveryN) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_parallel

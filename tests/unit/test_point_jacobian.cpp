@@ -7,6 +7,9 @@
 #include "moro/kinematics.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_point_jacobian {
+
 namespace {
 using namespace moro::test;
 
@@ -114,3 +117,5 @@ TEST(PointJacobian, MissingCentreOfMassIsRejected) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_point_jacobian

@@ -7,6 +7,9 @@
 
 #include "record_compare.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_record_compare {
+
 namespace {
 using moro::cli::compare_records;
 using moro::cli::Tolerance;
@@ -64,3 +67,5 @@ TEST(RecordCompare, BasesAreSubspaces) {
   EXPECT_TRUE(compare_records({{"basis", json::array()}}, {{"basis", json::array()}}, {}).empty());
 }
 }  // namespace
+
+}  // namespace unity_test_record_compare

@@ -16,6 +16,9 @@
 
 #include "moro/robot_file.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_robot_file {
+
 namespace {
 namespace fs = std::filesystem;
 using moro::parse_robot;
@@ -544,3 +547,5 @@ TEST(RobotFile, BinaryGarbageIsAnErrorNotACrash) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_robot_file

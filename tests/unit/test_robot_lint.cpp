@@ -11,6 +11,9 @@
 #include "moro/robot_file.hpp"
 #include "moro/robot_lint.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_robot_lint {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -286,3 +289,5 @@ TEST_F(MeshTree, PackageUrisWithoutPathsAreOneNote) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_robot_lint

@@ -13,6 +13,9 @@
 #include "moro/robot_writer.hpp"
 #include "random_robot.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_robot_writer {
+
 namespace {
 using namespace moro;
 using namespace moro::test;
@@ -224,3 +227,5 @@ TEST(RobotWriter, UrdfJointNamesStayUniqueBesideTheToolJoint) {
     ++count;
   EXPECT_EQ(count, 1u) << urdf;
 }
+
+}  // namespace unity_test_robot_writer

@@ -16,6 +16,9 @@
 #include "moro/kinematics.hpp"
 #include "moro/robot_file.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_robots {
+
 namespace {
 
 using Eigen::Matrix3d;
@@ -418,3 +421,5 @@ TEST(RobotLibrary, TextbookSingularFamilies) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_robots

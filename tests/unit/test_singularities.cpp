@@ -13,6 +13,9 @@
 #include "moro/singularities.hpp"
 #include "test_singularities_robots.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_singularities {
+
 using namespace moro;
 using moro::test::planar;
 using moro::test::puma560;
@@ -366,3 +369,5 @@ TEST(SingularityCheck, Puma560WristLostDirectionAnnihilatesJ) {
   EXPECT_NEAR(std::abs(c.null_motions(3, 0)), std::sqrt(0.5), 1e-9);
   EXPECT_NEAR(c.null_motions(3, 0), -c.null_motions(5, 0), 1e-9);
 }
+
+}  // namespace unity_test_singularities

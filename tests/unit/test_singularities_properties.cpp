@@ -9,6 +9,9 @@
 #include "moro/singularities.hpp"
 #include "test_singularities_robots.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_singularities_properties {
+
 using namespace moro;
 
 namespace {
@@ -86,3 +89,5 @@ TEST(SingularityClaims, RandomArms) {
     expect_claims_hold(arm, "position", 60, static_cast<std::uint64_t>(n) + 10);
   }
 }
+
+}  // namespace unity_test_singularities_properties

@@ -14,6 +14,9 @@
 #include "moro/task_analysis.hpp"
 #include "test_singularities_robots.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_tolerance_policy {
+
 namespace {
 using moro::DHJoint;
 using moro::Robot;
@@ -265,3 +268,5 @@ TEST(TolerancePolicy, DecisionWithoutTheScaledSvdIsTheScaledOne) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_tolerance_policy

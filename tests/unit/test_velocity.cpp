@@ -10,6 +10,9 @@
 #include "moro/kinematics.hpp"
 #include "moro/velocity.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_velocity {
+
 namespace {
 using moro::DHJoint;
 using moro::Robot;
@@ -288,3 +291,5 @@ TEST(VelocityIk, GivenRankReplacesTheCount) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_velocity
