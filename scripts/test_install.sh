@@ -18,7 +18,7 @@ prefix=$tmp/prefix
 fail() { echo "test_install: FAIL: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" >/dev/null
-for f in bin/moro-cli libexec/moro-cli/moro-cli-urdf share/man/man1/moro-cli.1 \
+for f in bin/moro-cli libexec/moro-cli/moro-cli-urdf libexec/moro-cli/moro-cli-map share/man/man1/moro-cli.1 \
          share/bash-completion/completions/moro-cli share/zsh/site-functions/_moro-cli \
          share/fish/vendor_completions.d/moro-cli.fish lib/libmoro.a \
          lib/cmake/moro/moroConfig.cmake lib/cmake/moro/moroConfigVersion.cmake \
@@ -29,6 +29,14 @@ done
 # The installed moro-cli finds its URDF helper in libexec (no build tree on any path).
 out=$(cd "$tmp" && "$prefix/bin/moro-cli" fk "$OLDPWD/robots/planar_2r.urdf" --q=0,0 --format=json)
 [[ $out == *'"position":[2,0,0]'* ]] || fail "installed moro-cli on a URDF: $out"
+
+# The installed picture helper runs (its fonts and cairo found) and writes a PNG.
+doc='{"robot":"r","dof":2,"over":["q1","q2"],"joints":[1,2],"names":["",""],"units":["rad","rad"],
+"x":[0,1],"y":[0,1],"measure":"rank","task":["vx","vy"],"target":"tool","frame":"world","q":[0,0],
+"values":[[1,2],[2,2]],"singular_segments":[]}'
+"$prefix/libexec/moro-cli/moro-cli-map" --output="$tmp/map.png" --format=png <<<"$doc" ||
+  fail "installed moro-cli-map did not draw a map"
+[[ $(head -c 4 "$tmp/map.png" | od -An -c | tr -d ' ') == '211PNG' ]] || fail "moro-cli-map wrote no PNG"
 
 # A consumer project: J(0,0) of planar_2r (a1 = a2 = 1) is -a1 sin q1 - a2 sin(q1+q2).
 cmake -S tests/install/consumer -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$prefix" \

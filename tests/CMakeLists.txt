@@ -54,3 +54,6 @@ if(TARGET moro_e2e_tests)
     add_dependencies(moro_e2e_tests moro-cli-map)  # found next to moro-cli
   endif()
 endif()
+if(TARGET moro-cli-map)
+  add_dependencies(moro_unit_tests moro-cli-map)  # draw_map runs it (test_picture_options.cpp)
+endif()
