@@ -81,7 +81,8 @@ endif()
 # moro-cli, installed to libexec/moro-cli.
 if(MORO_BUILD_PICTURES)
   find_package(PkgConfig REQUIRED)
-  pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+  # fontconfig: its caches are freed at exit (FcFini), which the sanitizer build's leak check needs.
+  pkg_check_modules(CAIRO IMPORTED_TARGET cairo fontconfig)
   if(NOT CAIRO_FOUND)
     message(FATAL_ERROR "MORO_BUILD_PICTURES: cairo not found; install libcairo2-dev "
                         "(scripts/install-deps.sh), or configure with -DMORO_BUILD_PICTURES=OFF")

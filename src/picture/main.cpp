@@ -11,6 +11,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <fcntl.h>
+#include <fontconfig/fontconfig.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -122,9 +123,19 @@ void draw(const moro::picture::MapDocument& d, const Arguments& a, const std::st
                   "cannot write " + a.output + ": cairo: " + cairo_status_to_string(status)};
 }
 
+// cairo and fontconfig keep font caches until exit; freeing them keeps LeakSanitizer (the
+// sanitizer build of the tests) quiet about memory that is not leaked in any useful sense.
+struct ReleaseFontCaches {
+  ~ReleaseFontCaches() {
+    cairo_debug_reset_static_data();
+    FcFini();
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const ReleaseFontCaches release;
   std::string temporary;
   try {
     const Arguments a = parse_arguments(argc, argv);

@@ -62,6 +62,8 @@ std::array<std::string, 2> two_texts(const json& doc, const char* name) {
 
 // Strictly ascending or strictly descending: each grid value the centre of its own cell.
 void check_monotonic(const std::vector<double>& a, const char* name) {
+  if (!std::isfinite(a.back() - a.front()))
+    fail(std::string("'") + name + "': the range from first to last value overflows");
   if (a.size() < 2) return;
   const bool up = a[1] > a[0];
   for (size_t k = 1; k < a.size(); ++k)

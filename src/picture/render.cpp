@@ -98,11 +98,18 @@ struct Tick {
 // A tick label with as many significant digits as the step needs; a true minus sign.
 std::string number_label(double v, double step) {
   if (std::fabs(v) < step * 1e-9) return "0";
+  char buf[64];
+  if (std::fabs(v) < 1e5 && step >= 1e-4) {
+    // Fixed notation with the decimals of the (1-2-5 or whole) step: 0.5 -> 1, 0.05 -> 2, 45 -> 0.
+    const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    const std::string s = buf;
+    return s[0] == '-' ? "\u2212" + s.substr(1) : s;
+  }
   const int sig = std::clamp(
       static_cast<int>(std::floor(std::log10(std::fabs(v))) - std::floor(std::log10(step) + 1e-9)) +
           1,
       1, 15);
-  char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", sig, v);
   std::string s = buf;
   // "1e+05" -> "1e5", "2e-04" -> "2e-4".
@@ -132,6 +139,10 @@ std::string pi_label(long k, long den) {
 
 std::vector<Tick> ticks_with_step(double lo, double hi, double step, bool pi, long pi_den) {
   std::vector<Tick> out;
+  // Out of range for the tick counter (or an overflowing range): no ticks rather than garbage.
+  if (!(step > 0) || !std::isfinite(lo / step) || !std::isfinite(hi / step) ||
+      std::fabs(lo / step) > 1e15 || std::fabs(hi / step) > 1e15)
+    return out;
   const long first = static_cast<long>(std::ceil(lo / step - 1e-9));
   const long last = static_cast<long>(std::floor(hi / step + 1e-9));
   for (long k = first; k <= last && out.size() < 200; ++k) {
@@ -150,11 +161,12 @@ std::vector<Tick> ticks_with_step(double lo, double hi, double step, bool pi, lo
 // of π/4 (rad) or of 15° (deg) where the range is wide enough for them.
 std::vector<Tick> axis_ticks(double lo, double hi, const std::string& unit, int max_ticks) {
   const double span = hi - lo;
+  if (!(span > 0) || !std::isfinite(span)) return {};
   max_ticks = std::max(max_ticks, 2);
   if (unit == "rad" && span >= kPi / 2) {
     for (double mult : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
       const double step = mult * kPi;
-      if (span / step <= max_ticks || mult == 32.0)
+      if (span / step <= max_ticks)
         return ticks_with_step(lo, hi, step, true, mult < 1 ? static_cast<long>(1 / mult) : 1);
     }
   }
