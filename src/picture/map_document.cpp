@@ -120,7 +120,16 @@ MapDocument parse_map_document(const std::string& input) {
     d.task.push_back(t.get<std::string>());
   }
   d.target = text(doc, "target");
-  if (doc.contains("link")) d.link = text(doc, "link");
+  if (doc.contains("link")) {
+    // A link is named in the robot file, or numbered (0 the base, k after joint k).
+    const json& link = doc["link"];
+    if (link.is_number_integer())
+      d.link = std::to_string(link.get<long>());
+    else if (link.is_string())
+      d.link = link.get<std::string>();
+    else
+      fail("'link': expected a link name or number, got " + kind(link));
+  }
   if (doc.contains("point")) d.point = numbers(doc, "point", 1);
   d.frame = text(doc, "frame");
   d.q = numbers(doc, "q", 0);

@@ -237,7 +237,9 @@ std::string short_number(double v) {
 std::string title_line(const MapDocument& d, bool log) {
   std::string task;
   for (const std::string& t : d.task) task += (task.empty() ? "" : ", ") + t;
-  std::string target = d.target == "tool" ? "the tool" : d.target;
+  std::string target = d.target == "tool"  ? "the tool"
+                       : d.target == "com" ? "the centre of mass"
+                                           : d.target;
   if (!d.point.empty()) {
     std::string p;
     for (double v : d.point) p += (p.empty() ? "" : ", ") + short_number(v);

@@ -233,6 +233,28 @@ TEST(Picture, PngDefaultSizeAndSvgPdfOfTheStatedSize) {
   rmdir(dir.c_str());
 }
 
+TEST(Picture, SingularSegmentsAreWhiteLinesOnTop) {
+  // In the SVG (cairo writes each stroke as a path with its colour), the singular set is the one
+  // white stroke, and a map without segments has none.
+  const auto white_strokes = [](const json& doc) {
+    const std::string dir = fresh_dir();
+    const HelperResult r = run_helper({"--output=" + dir + "/m.svg", "--format=svg"}, doc.dump());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string svg = slurp(dir + "/m.svg");
+    std::remove((dir + "/m.svg").c_str());
+    rmdir(dir.c_str());
+    size_t count = 0;
+    for (size_t at = 0; (at = svg.find("stroke:rgb(100%,100%,100%)", at)) != std::string::npos;
+         ++at)
+      ++count;
+    return count;
+  };
+  json doc = document(kAxis3, kAxis3, kValues3);
+  EXPECT_EQ(white_strokes(doc), 0u);
+  doc["singular_segments"] = {{0.5, 0, 0.5, 2}, {0, 1.5, 2, 1.5}};
+  EXPECT_GE(white_strokes(doc), 1u);  // the set (and its legend sample)
+}
+
 // One line "moro-cli-map: error: ..." containing `mention`, exit `code`, and an empty directory.
 void expect_refused(const std::vector<std::string>& args, const std::string& input, int code,
                     const std::string& mention, const std::string& dir) {
