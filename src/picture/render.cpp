@@ -1,6 +1,7 @@
 #include "render.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -234,7 +235,9 @@ std::string short_number(double v) {
   return s;
 }
 
-std::string title_line(const MapDocument& d, bool log) {
+// The title in two parts, "ROBOT: MEASURE of task (...)" and "at TARGET, FRAME frame", put on
+// one line where they fit at a legible size, else on two.
+std::array<std::string, 2> title_parts(const MapDocument& d, bool log) {
   std::string task;
   for (const std::string& t : d.task) task += (task.empty() ? "" : ", ") + t;
   std::string target = d.target == "tool"  ? "the tool"
@@ -246,8 +249,8 @@ std::string title_line(const MapDocument& d, bool log) {
     target += " (" + p + ")";
   }
   if (!d.link.empty()) target += " of link " + d.link;
-  return d.robot + ": " + d.measure + (log ? " (log10)" : "") + " of task (" + task + ") at " +
-         target + ", " + d.frame + " frame";
+  return {d.robot + ": " + d.measure + (log ? " (log10)" : "") + " of task (" + task + ")",
+          "at " + target + ", " + d.frame + " frame"};
 }
 
 // "q1 = 0, q4 = 0, q5 = 0.5, q6 = 0 rad": the joints held fixed.
@@ -294,10 +297,25 @@ void render_map(cairo_t* cr, const MapDocument& d, const RenderOptions& o) {
   const double pad = fs * 0.6, tick_len = fs * 0.35, line = fs * 1.25;
   const double lw = std::max(0.6, fs / 13);
 
-  const std::string title = title_line(d, scale.log), fixed = fixed_line(d);
-  const double f1 = text.fit(title, fs * 1.1, W - 2 * pad, true);
-  const double f2 = fixed.empty() ? 0 : text.fit(fixed, fs, W - 2 * pad);
-  const double top = pad + f1 * 1.25 + (fixed.empty() ? 0 : f2 * 1.25) + pad * 0.8;
+  struct TitleLine {
+    std::string text;
+    double size;
+    bool bold;
+  };
+  std::vector<TitleLine> titles;
+  const std::array<std::string, 2> parts = title_parts(d, scale.log);
+  const std::string whole = parts[0] + " " + parts[1];
+  const double whole_size = text.fit(whole, fs * 1.1, W - 2 * pad, true);
+  if (whole_size >= fs * 0.9) {
+    titles.push_back({whole, whole_size, true});
+  } else {
+    for (const std::string& part : parts)
+      titles.push_back({part, text.fit(part, fs * 1.1, W - 2 * pad, true), true});
+  }
+  const std::string fixed = fixed_line(d);
+  if (!fixed.empty()) titles.push_back({fixed, text.fit(fixed, fs, W - 2 * pad), false});
+  double top = pad + pad * 0.8;
+  for (const TitleLine& t : titles) top += t.size * 1.25;
 
   std::vector<LegendKind> legend;
   if (!d.segments.empty()) legend.push_back(LegendKind::Singular);
@@ -546,11 +564,11 @@ void render_map(cairo_t* cr, const MapDocument& d, const RenderOptions& o) {
 
   // Title.
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text.font(f1, true);
-  text.draw(title, W / 2, pad + f1 * 1.25 / 2, 0.5);
-  if (!fixed.empty()) {
-    text.font(f2);
-    text.draw(fixed, W / 2, pad + f1 * 1.25 + f2 * 1.25 / 2, 0.5);
+  double y = pad;
+  for (const TitleLine& t : titles) {
+    text.font(t.size, t.bold);
+    text.draw(t.text, W / 2, y + t.size * 1.25 / 2, 0.5);
+    y += t.size * 1.25;
   }
 }
 
