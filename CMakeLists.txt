@@ -84,7 +84,7 @@ if(MORO_BUILD_PICTURES)
   # fontconfig: its caches are freed at exit (FcFini), which the sanitizer build's leak check needs.
   pkg_check_modules(CAIRO IMPORTED_TARGET cairo fontconfig)
   if(NOT CAIRO_FOUND)
-    message(FATAL_ERROR "MORO_BUILD_PICTURES: cairo not found; install libcairo2-dev "
+    message(FATAL_ERROR "MORO_BUILD_PICTURES: cairo or fontconfig not found; install libcairo2-dev "
                         "(scripts/install-deps.sh), or configure with -DMORO_BUILD_PICTURES=OFF")
   endif()
   file(GLOB MORO_PICTURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/picture/*.cpp)
