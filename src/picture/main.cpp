@@ -12,6 +12,7 @@
 #include <cairo.h>
 #include <fcntl.h>
 #include <fontconfig/fontconfig.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -123,6 +124,16 @@ void draw(const moro::picture::MapDocument& d, const Arguments& a, const std::st
                   "cannot write " + a.output + ": cairo: " + cairo_status_to_string(status)};
 }
 
+// The temporary being drawn, removed if a signal (moro-cli interrupted by Ctrl-C, a job killed)
+// ends the helper before the rename: no half-written picture is left behind then either.
+char g_temporary[4096] = "";
+
+void remove_temporary_and_die(int sig) {
+  if (g_temporary[0] != '\0') ::unlink(g_temporary);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
 // cairo and fontconfig keep font caches until exit; freeing them keeps LeakSanitizer (the
 // sanitizer build of the tests) quiet about memory that is not leaked in any useful sense.
 struct ReleaseFontCaches {
@@ -149,10 +160,14 @@ int main(int argc, char** argv) {
     }
     if (a.log && d.measure == "rank")
       throw Failure{kBadArguments, "--log: not for the rank measure (its colours are discrete)"};
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) ::signal(sig, remove_temporary_and_die);
     temporary = make_temporary(a.output);
+    if (temporary.size() < sizeof g_temporary)
+      std::memcpy(g_temporary, temporary.c_str(), temporary.size() + 1);
     draw(d, a, temporary);
     if (std::rename(temporary.c_str(), a.output.c_str()) != 0)
       throw Failure{kCannotWrite, "cannot write " + a.output + ": " + std::strerror(errno)};
+    g_temporary[0] = '\0';
     return 0;
   } catch (const Failure& f) {
     if (!temporary.empty()) std::remove(temporary.c_str());
