@@ -63,8 +63,7 @@ void SweepSampler::configuration(long long index, Eigen::Ref<Eigen::VectorXd> q)
   const Eigen::Index n = lo_.size();
   if (spec_.grid == 0) {
     for (Eigen::Index j = 0; j < n; ++j) {
-      const std::uint64_t x =
-          splitmix64_at(spec_.seed, static_cast<std::uint64_t>(index) * n + j);
+      const std::uint64_t x = splitmix64_at(spec_.seed, static_cast<std::uint64_t>(index) * n + j);
       const double u = static_cast<double>(x >> 11) * 0x1.0p-53;
       q(j) = lo_(j) + (hi_(j) - lo_(j)) * u;
     }
@@ -224,8 +223,7 @@ SweepSummary run_sweep(const TaskAnalysis& prototype, const SweepSpec& spec, con
   const double voxel = spec.voxel > 0 ? spec.voxel : default_voxel(robot, prototype.target());
   const Eigen::Vector3d origin = robot.base().translation();
   threads = std::max(1, threads);
-  std::vector<SweepSummary> partial(static_cast<size_t>(threads),
-                                    empty_summary(spec, total, true));
+  std::vector<SweepSummary> partial(static_cast<size_t>(threads), empty_summary(spec, total, true));
   std::vector<TaskAnalysis> analyses(static_cast<size_t>(threads), prototype);
   std::vector<Eigen::VectorXd> qs(static_cast<size_t>(threads), Eigen::VectorXd(robot.dof()));
   std::atomic<long long> done{0};

@@ -106,9 +106,9 @@ struct SweepExtreme {
 
 // Everything one measure contributes to the summary.
 struct MeasureSummary {
-  std::uint64_t count = 0;     // values seen (sigma_min is undefined where rank_max = 0)
-  std::vector<double> exact;   // every value, in exact mode (sorted by finish())
-  LogHistogram sketch;         // in sketch mode
+  std::uint64_t count = 0;    // values seen (sigma_min is undefined where rank_max = 0)
+  std::vector<double> exact;  // every value, in exact mode (sorted by finish())
+  LogHistogram sketch;        // in sketch mode
   SweepExtreme min, max;
   double quantile(double p, bool exact_mode) const;  // NaN when count = 0
 };
@@ -118,14 +118,15 @@ struct MeasureSummary {
 struct SweepSummary {
   bool exact_mode = true;
   std::uint64_t count = 0;
-  std::uint64_t singular = 0;           // rank < rank_max
-  std::vector<std::uint64_t> above;     // per threshold: condition > t or infinite
+  std::uint64_t singular = 0;        // rank < rank_max
+  std::vector<std::uint64_t> above;  // per threshold: condition > t or infinite
   std::array<MeasureSummary, kSweepMeasures> measures;
   // --workspace: target positions (world frame) and the voxels they fall in.
   bool workspace = false;
   double voxel = 0;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // voxel grid origin: the base origin
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY),
+                  hi = Eigen::Vector3d::Constant(-INFINITY);
   std::unordered_set<std::uint64_t> voxels;  // packed (ix, iy, iz), 21 bits each, offset 2^20
 
   void merge(const SweepSummary& other);

@@ -80,8 +80,8 @@ std::string merge_sweeps(const std::vector<Input>& inputs, const MergeOptions& o
                        std::to_string(first.shard->n) + " shards of " + inputs[0].source);
     const std::string diff = first_difference(first.spec, r.spec);
     if (!diff.empty())
-      throw UsageError(inputs[i].source + ": not a shard of the same sweep as " +
-                       inputs[0].source + ": " + diff);
+      throw UsageError(inputs[i].source + ": not a shard of the same sweep as " + inputs[0].source +
+                       ": " + diff);
     int& at = seen_at[static_cast<size_t>(r.shard->k)];
     if (at >= 0)
       throw UsageError(inputs[i].source + ": shard " + r.shard->text() + " repeated (also " +
@@ -92,13 +92,11 @@ std::string merge_sweeps(const std::vector<Input>& inputs, const MergeOptions& o
   int count = 0;
   for (long long k = 1; k <= first.shard->n; ++k)
     if (seen_at[static_cast<size_t>(k)] < 0) {
-      if (++count <= 5)
-        missing += (missing.empty() ? "" : ", ") + Shard{k, first.shard->n}.text();
+      if (++count <= 5) missing += (missing.empty() ? "" : ", ") + Shard{k, first.shard->n}.text();
     }
   if (count)
-    throw UsageError("missing " + std::to_string(count) + " of " +
-                     std::to_string(first.shard->n) + " shards: " + missing +
-                     (count > 5 ? ", ..." : ""));
+    throw UsageError("missing " + std::to_string(count) + " of " + std::to_string(first.shard->n) +
+                     " shards: " + missing + (count > 5 ? ", ..." : ""));
   SweepReport merged = reports.front();
   merged.shard.reset();
   for (size_t i = 1; i < reports.size(); ++i) {
@@ -106,8 +104,7 @@ std::string merge_sweeps(const std::vector<Input>& inputs, const MergeOptions& o
     merged.q_of.insert(reports[i].q_of.begin(), reports[i].q_of.end());
   }
   merged.summary.finish();
-  return o.format == "table" ? sweep_table(merged, o.precision)
-                             : sweep_json(merged, o.precision);
+  return o.format == "table" ? sweep_table(merged, o.precision) : sweep_json(merged, o.precision);
 }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -122,8 +119,9 @@ void run(const MergeOptions& o) {
   std::vector<std::string> files = o.files;
   if (files.empty()) {
     if (isatty(0))
-      throw UsageError("no input: give shard output FILEs, or pipe them in (see 'moro-cli merge "
-                       "--help')");
+      throw UsageError(
+          "no input: give shard output FILEs, or pipe them in (see 'moro-cli merge "
+          "--help')");
     files.push_back("-");
   }
   for (const std::string& f : files) {

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "moro/number_text.hpp"
 #include "moro/parallel.hpp"
 #include "moro/sweep.hpp"
 #include "moro/task_analysis.hpp"
@@ -56,8 +57,9 @@ std::vector<double> parse_thresholds(const std::string& text) {
 
 SweepReport run(const SweepOptions& o) {
   if (o.common.fmt() == Format::Csv)
-    throw UsageError("--format: csv is not offered by sweep (it prints one summary, not rows); "
-                     "use table or json");
+    throw UsageError(
+        "--format: csv is not offered by sweep (it prints one summary, not rows); "
+        "use table or json");
   if (o.samples_option->count() && o.grid_option->count())
     throw UsageError("--grid: not with --samples (a grid of K points per joint, or N samples)");
   if (o.samples < 1 || o.samples > (1LL << 62))
@@ -102,8 +104,8 @@ SweepReport run(const SweepOptions& o) {
   const JacobianFrame frame = resolve_frame(o.target);
   const TaskAnalysis analysis(robot, task, t, frame, TolerancePolicy{tol});
   if (spec.workspace && spec.voxel > 0 && spec.voxel < default_voxel(robot, t) * 100 / 1e5)
-    throw UsageError("--voxel: at least the arm's reach / 100000 (" +
-                     std::to_string(default_voxel(robot, t) / 1000) + "), got " + o.voxel);
+    throw UsageError("--voxel: expected at least the arm's reach / 100000 (" +
+                     number_text(default_voxel(robot, t) / 1000) + "), got " + o.voxel);
 
   SweepReport r;
   nlohmann::json target = {{"target", t.is_tool ? "tool" : "point"}};
@@ -158,10 +160,22 @@ void add_sweep(CLI::App& app, Registry& registry) {
   o->samples_option =
       sub->add_option("--samples", o->samples,
                       "uniform random configurations within the joint limits, 1..2^62")
+          ->check(CLI::Validator(
+              [](std::string& v) {
+                long long n = 0;
+                const auto res = std::from_chars(v.data(), v.data() + v.size(), n);
+                return res.ec == std::errc() && res.ptr == v.data() + v.size() && n >= 1 &&
+                               n <= (1LL << 62)
+                           ? std::string()
+                           : "expected an integer in 1..2^62, got '" + v.substr(0, 40) + "'";
+              },
+              "1..2^62"))
           ->capture_default_str();
-  o->grid_option = sub->add_option(
-      "--grid", o->grid,
-      "instead of --samples: K >= 2 points per joint, ends included (K^n configurations)");
+  o->grid_option =
+      sub->add_option(
+             "--grid", o->grid,
+             "instead of --samples: K >= 2 points per joint, ends included (K^n configurations)")
+          ->check(integer_in(2, 1 << 30, "an integer of at least 2", "K >= 2"));
   sub->add_option("--seed", o->seed, "seed of the samples (0 .. 2^64-1)")
       ->check(CLI::Validator(
           [](std::string& v) {
@@ -169,8 +183,8 @@ void add_sweep(CLI::App& app, Registry& registry) {
             const auto res = std::from_chars(v.data(), v.data() + v.size(), seed);
             return res.ec == std::errc() && res.ptr == v.data() + v.size()
                        ? std::string()
-                       : "expected an integer in 0..18446744073709551615, got '" +
-                             v.substr(0, 40) + "'";
+                       : "expected an integer in 0..18446744073709551615, got '" + v.substr(0, 40) +
+                             "'";
           },
           "UINT"))
       ->capture_default_str();

@@ -71,9 +71,8 @@ json extreme_json(const SweepExtreme& e, const SweepReport& r) {
   json q = json::array();
   const Eigen::VectorXd& v = r.q_of.at(e.index);
   for (Eigen::Index j = 0; j < v.size(); ++j) q.push_back(v(j));
-  return {{"value", std::isinf(e.value) ? json(nullptr) : json(e.value)},
-          {"index", e.index},
-          {"q", q}};
+  return {
+      {"value", std::isinf(e.value) ? json(nullptr) : json(e.value)}, {"index", e.index}, {"q", q}};
 }
 
 // Everything merge needs, at full precision whatever --precision is.
@@ -95,7 +94,7 @@ json sketch_json(const SweepReport& r) {
                                        {"min", extreme_json(ms.min, r)},
                                        {"max", extreme_json(ms.max, r)}};
   }
-  json out = {{"version", 1},  {"spec", r.spec},        {"count", s.count},
+  json out = {{"version", 1},           {"spec", r.spec},   {"count", s.count},
               {"singular", s.singular}, {"above", s.above}, {"exact_mode", s.exact_mode},
               {"measures", measures}};
   if (s.workspace) {
@@ -231,8 +230,8 @@ std::string sweep_table(const SweepReport& r, int p) {
          percent(s.singular) + ")\n";
   const std::vector<double> thresholds = spec.at("thresholds").get<std::vector<double>>();
   for (size_t t = 0; t < thresholds.size(); ++t)
-    out += "condition > " + key_text(thresholds[t]) + " (or infinite): " +
-           std::to_string(s.above[t]) + " (" + percent(s.above[t]) + ")\n";
+    out += "condition > " + key_text(thresholds[t]) +
+           " (or infinite): " + std::to_string(s.above[t]) + " (" + percent(s.above[t]) + ")\n";
   out += std::string("quantiles (") +
          (s.exact_mode ? "exact, numpy's linear method" : kSketchMethod) +
          "; condition inf where rank < min(m,n)):\n";
@@ -243,7 +242,8 @@ std::string sweep_table(const SweepReport& r, int p) {
   cells[0].push_back("max");
   for (int m = 0; m < kSweepMeasures; ++m) {
     const MeasureSummary& ms = s.measures[m];
-    std::vector<std::string> row{sweep_measure_name(m), ms.min.index >= 0 ? num(ms.min.value) : "-"};
+    std::vector<std::string> row{sweep_measure_name(m),
+                                 ms.min.index >= 0 ? num(ms.min.value) : "-"};
     for (double level : kLevels)
       row.push_back(ms.count ? num(ms.quantile(level, s.exact_mode)) : "-");
     row.push_back(ms.max.index >= 0 ? num(ms.max.value) : "-");
@@ -264,10 +264,10 @@ std::string sweep_table(const SweepReport& r, int p) {
   for (int m = 1; m < kSweepMeasures; ++m) {
     const MeasureSummary& ms = s.measures[m];
     if (ms.min.index < 0) continue;
-    out += "  min " + std::string(sweep_measure_name(m)) + " " + num(ms.min.value) + " at q = " +
-           format_configuration(shown_q(r, ms.min.index), p) + "\n";
-    out += "  max " + std::string(sweep_measure_name(m)) + " " + num(ms.max.value) + " at q = " +
-           format_configuration(shown_q(r, ms.max.index), p) + "\n";
+    out += "  min " + std::string(sweep_measure_name(m)) + " " + num(ms.min.value) +
+           " at q = " + format_configuration(shown_q(r, ms.min.index), p) + "\n";
+    out += "  max " + std::string(sweep_measure_name(m)) + " " + num(ms.max.value) +
+           " at q = " + format_configuration(shown_q(r, ms.max.index), p) + "\n";
   }
   if (s.workspace && s.count > 0) {
     out += "workspace of the " + spec.at("target_text").get<std::string>() +

@@ -53,15 +53,15 @@ TEST(SweepCli, Planar2RGridCountsTheSingularRowsExactly) {
   EXPECT_EQ(j.at("grid"), 7);
   // manipulability a1 a2 |sin q2| = |sin q2|: 0 on 3 of 7 rows, so the 25% quantile is 0
   EXPECT_EQ(j.at("quantiles").at("manipulability").at("0.25").get<double>(), 0.0);
-  const json random = json::parse(output_of({"sweep", k2R, "--samples=500", "--task=vx,vy",
-                                             "--format=json"}));
+  const json random =
+      json::parse(output_of({"sweep", k2R, "--samples=500", "--task=vx,vy", "--format=json"}));
   EXPECT_EQ(random.at("singular_fraction").get<double>(), 0.0);
 }
 
 TEST(SweepCli, ShardsMergeIntoExactlyWhatOneProcessPrints) {
   for (const std::string& method : {"--exact-limit=100000", "--exact-limit=0"}) {
-    const std::vector<std::string> base = {"sweep", kPuma, "--samples=3001", "--workspace",
-                                           "--task=position", method};
+    const std::vector<std::string> base = {
+        "sweep", kPuma, "--samples=3001", "--workspace", "--task=position", method};
     std::vector<std::string> args = base;
     args.push_back("--format=json");
     const std::string whole = output_of(args);
@@ -119,21 +119,21 @@ TEST(SweepCli, BadInputIsOneLineWithTheDocumentedExit) {
 
 TEST(SweepCli, MergeRefusesShardsThatDoNotBelongTogether) {
   const auto shard = [](const std::string& k, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> a = {"sweep", k2R, "--samples=50", "--task=vx,vy", "--format=json",
-                                  "--shard=" + k};
+    std::vector<std::string> a = {"sweep",         k2R,           "--samples=50", "--task=vx,vy",
+                                  "--format=json", "--shard=" + k};
     a.insert(a.end(), extra.begin(), extra.end());
     return output_of(a);
   };
   const std::string s1 = shard("1/3"), s2 = shard("2/3"), s3 = shard("3/3");
-  const std::string f1 = moro::test::temp_file(s1, ".json"), f2 = moro::test::temp_file(s2, ".json");
+  const std::string f1 = moro::test::temp_file(s1, ".json"),
+                    f2 = moro::test::temp_file(s2, ".json");
   const std::string other_seed = moro::test::temp_file(shard("3/3", {"--seed=2"}), ".json");
   EXPECT_EQ(error_problems(run_cli({"merge", f1, f2}), 2, {"missing", "3"}), "");
   EXPECT_EQ(error_problems(run_cli({"merge", f1, f2, f1}), 2, {f1 + ":1", "repeated"}), "");
-  EXPECT_EQ(error_problems(run_cli({"merge", f1, f2, other_seed}), 2,
-                           {other_seed + ":1", "seed"}),
+  EXPECT_EQ(error_problems(run_cli({"merge", f1, f2, other_seed}), 2, {other_seed + ":1", "seed"}),
             "");
-  EXPECT_EQ(error_problems(run_cli({"merge", f1, moro::test::temp_file(shard("1/2"), ".json")}),
-                           2, {":1", "1/2"}),
+  EXPECT_EQ(error_problems(run_cli({"merge", f1, moro::test::temp_file(shard("1/2"), ".json")}), 2,
+                           {":1", "1/2"}),
             "");
   EXPECT_EQ(error_problems(run_cli({"merge"}, s1 + s2 + "{\"count\": 3,\n"), 4, {"stdin:3"}), "");
   EXPECT_EQ(error_problems(run_cli({"merge"}, s1 + s2 + "[1, 2]\n"), 4, {"stdin:3"}), "");
