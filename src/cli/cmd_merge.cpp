@@ -130,7 +130,7 @@ void run(const MergeOptions& o) {
       continue;
     }
     std::ifstream in(f, std::ios::binary);
-    if (!in) throw UsageError("cannot read '" + f + "'");
+    if (!in) throw std::runtime_error(f + ": cannot be read");
     read_documents(in, f, inputs);
   }
   if (inputs.empty()) throw ConfigError(files.front() + ": no shard outputs to merge (empty)");

@@ -3,6 +3,7 @@
 // exactly what one process prints, --threads byte-identical, and the errors of the contract.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -143,7 +144,7 @@ TEST(SweepCli, MergeRefusesShardsThatDoNotBelongTogether) {
   std::string broken = s3;
   broken.replace(broken.find("\"singular\":"), 11, "\"singular\":\"x\",\"_\":");
   EXPECT_EQ(error_problems(run_cli({"merge"}, s1 + s2 + broken), 4, {"stdin:3", "sketch"}), "");
-  EXPECT_EQ(error_problems(run_cli({"merge", "/nonexistent.json"}), 2, {"/nonexistent.json"}), "");
+  EXPECT_EQ(error_problems(run_cli({"merge", "/nonexistent.json"}), 5, {"/nonexistent.json"}), "");
   EXPECT_EQ(output_of({"merge"}, s2 + s3 + s1),
             output_of({"sweep", k2R, "--samples=50", "--task=vx,vy", "--format=json"}));
 }
@@ -170,9 +171,9 @@ TEST(SweepCli, ScalingDocExamplesRun) {
   char dir[] = "/tmp/moro_scaling_XXXXXX";
   ASSERT_TRUE(mkdtemp(dir));
   const std::string cli = MORO_CLI;
-  const std::string setup = std::string("cd ") + dir + " && ln -s " + MORO_SOURCE_DIR +
-                            "/robots robots && export PATH=" + cli.substr(0, cli.rfind('/')) +
-                            ":$PATH && set -e\n";
+  ASSERT_EQ(symlink(MORO_SOURCE_DIR "/robots", (std::string(dir) + "/robots").c_str()), 0);
+  const std::string setup = std::string("set -e\ncd ") + dir +
+                            "\nexport PATH=" + cli.substr(0, cli.rfind('/')) + ":$PATH\n";
   for (const std::string& b : blocks) {
     const std::string script = moro::test::temp_file(setup + b, ".sh");
     const int status = std::system(("sh " + script + " >/dev/null 2>&1").c_str());
