@@ -258,6 +258,9 @@ std::string sweep_table(const SweepReport& r, int p) {
       l += "  " + std::string(width[c] - row[c].size(), ' ') + row[c];
     out += l + "\n";
   }
+  out +=
+      "  (sigma_min as the task rows: length per rad for linear rows, 1 for angular ones; "
+      "manipulability their product; condition, inverse_condition: 1)\n";
   const bool deg = spec.at("deg").get<bool>();
   out += std::string("where the extremes are (q in ") + (deg ? "deg" : "rad") +
          " for revolute joints, length units for prismatic ones; first sample on ties):\n";
