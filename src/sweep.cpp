@@ -229,6 +229,12 @@ SweepSummary run_sweep(const TaskAnalysis& prototype, const SweepSpec& spec, con
   std::atomic<long long> done{0};
   const long long count = end - begin;
   const long long chunk = 4096;
+  // Exact values are kept only for small sweeps: room for them up front keeps the per-sample
+  // path free of reallocations (a worker may take more than its share; then the vector grows).
+  if (partial[0].exact_mode)
+    for (SweepSummary& s : partial)
+      for (MeasureSummary& m : s.measures)
+        m.exact.reserve(static_cast<size_t>(std::min(count, count / threads + chunk)));
   parallel_chunks(count, chunk, threads, [&](int worker, long long b, long long e) {
     SweepSummary& s = partial[static_cast<size_t>(worker)];
     TaskAnalysis& a = analyses[static_cast<size_t>(worker)];
