@@ -18,6 +18,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_picture {
+
 namespace {
 using nlohmann::json;
 
@@ -332,3 +335,5 @@ TEST(Picture, MoroCliDoesNotLinkCairo) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_picture

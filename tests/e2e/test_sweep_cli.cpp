@@ -15,6 +15,9 @@
 
 #include "run_cli.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_sweep_cli {
+
 namespace {
 using moro::test::error_problems;
 using moro::test::run_cli;
@@ -183,3 +186,5 @@ TEST(SweepCli, ScalingDocExamplesRun) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_sweep_cli

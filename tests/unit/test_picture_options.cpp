@@ -12,6 +12,9 @@
 #include "errors.hpp"
 #include "picture.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_picture_options {
+
 namespace {
 using moro::cli::draw_map;
 using moro::cli::parse_picture_size;
@@ -134,3 +137,5 @@ TEST(PictureOptions, MissingHelperIsOneClearLine) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_picture_options

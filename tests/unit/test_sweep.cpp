@@ -10,6 +10,9 @@
 #include "moro/robot_file.hpp"
 #include "moro/sweep.hpp"
 
+// One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
+namespace unity_test_sweep {
+
 namespace {
 
 using moro::SweepSpec;
@@ -195,3 +198,5 @@ TEST(Sweep, SketchQuantilesAreWithinHalfAPercentInRank) {
 }
 
 }  // namespace
+
+}  // namespace unity_test_sweep
