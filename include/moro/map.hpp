@@ -55,15 +55,26 @@ struct MapRows {
   int row_begin = 0, row_end = 0;
   std::vector<double> values;
   std::vector<MapSegment> singular;
+  // Grid points of rows [row_begin, row_end) where rank < rank_max.
+  long long singular_points = 0;
+  // Every one of the 7 x 7 configurations of the whole map the indicator is chosen from is
+  // singular (e.g. a wrist singular at the fixed q): the singular set fills the map and nothing
+  // is contoured (`singular` is empty). The same for every part of one map.
+  bool singular_everywhere = false;
 };
+
+// A crossing of the indicator's zero level on a cell edge counts as singular (and the segments
+// through it are kept) where sigma_{rank_max} of the decision matrix there is at or below the
+// tolerance, or below kMapSingularRelative * sigma_1: the indicator's other zeros (a minor that
+// vanishes while the rank does not drop) are not drawn.
+constexpr double kMapSingularRelative = 1e-6;
 
 // Computes rows [row_begin, row_end) of `spec` with copies of `prototype` (its robot, task,
 // target, frame and tolerance) on `threads` threads; the result does not depend on `threads`.
 // Throws std::invalid_argument on a bad spec (same joint twice, joint out of range, points < 2,
 // q of the wrong size, rows out of range). `progress` (if set) is called from the calling
 // thread with the fraction of rows done.
-MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_begin,
-                    int row_end, int threads = 1,
-                    const std::function<void(double)>& progress = {});
+MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_begin, int row_end,
+                    int threads = 1, const std::function<void(double)>& progress = {});
 
 }  // namespace moro

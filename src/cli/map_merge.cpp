@@ -1,7 +1,10 @@
-// PLACEHOLDER until the map command lands (replaced in the same change).
 #include "map_merge.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "errors.hpp"
+#include "json_writer.hpp"
 
 namespace moro::cli {
 
@@ -9,8 +12,253 @@ bool is_map_document(const nlohmann::json& doc) {
   return doc.is_object() && doc.contains("over") && doc.contains("values");
 }
 
-std::string merge_maps(const std::vector<nlohmann::json>&, const std::vector<std::string>&, int) {
-  throw UsageError("merge: map shards are not supported yet");
+namespace {
+
+using nlohmann::json;
+
+enum class Kind { String, Integer, Number, Strings, Integers, Numbers, NumberRows };
+
+// The keys of a map document in the order `map` writes them (cmd_map.cpp write_document), so
+// that the merge prints the same text as one process. "y", "values" and "singular_segments" are
+// concatenated over the shards; the others must agree.
+struct Key {
+  const char* name;
+  Kind kind;
+  bool optional;
+};
+constexpr Key kKeys[] = {
+    {"robot", Kind::String, false},
+    {"dof", Kind::Integer, false},
+    {"over", Kind::Strings, false},
+    {"joints", Kind::Integers, false},
+    {"names", Kind::Strings, false},
+    {"units", Kind::Strings, false},
+    {"x", Kind::Numbers, false},
+    {"y", Kind::Numbers, false},
+    {"measure", Kind::String, false},
+    {"task", Kind::Strings, false},
+    {"target", Kind::String, false},
+    {"link", Kind::Integer, true},
+    {"point", Kind::Numbers, true},
+    {"frame", Kind::String, false},
+    {"q", Kind::Numbers, false},
+    {"rank_max", Kind::Integer, false},
+    {"tolerance", Kind::Number, false},
+    {"values", Kind::NumberRows, false},
+    {"singular_segments", Kind::NumberRows, false},
+};
+
+bool concatenated(const std::string& k) {
+  return k == "y" || k == "values" || k == "singular_segments";
+}
+
+double number_of(const json& v) {
+  return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+}
+
+bool kind_ok(const json& v, Kind kind) {
+  auto all = [&](auto pred) { return v.is_array() && std::all_of(v.begin(), v.end(), pred); };
+  auto number = [](const json& e) { return e.is_number() || e.is_null(); };
+  switch (kind) {
+    case Kind::String:
+      return v.is_string();
+    case Kind::Integer:
+      return v.is_number_integer();
+    case Kind::Number:
+      return number(v);
+    case Kind::Strings:
+      return all([](const json& e) { return e.is_string(); });
+    case Kind::Integers:
+      return all([](const json& e) { return e.is_number_integer(); });
+    case Kind::Numbers:
+      return all(number);
+    case Kind::NumberRows:
+      return all([&](const json& row) {
+        return row.is_array() && std::all_of(row.begin(), row.end(), number);
+      });
+  }
+  return false;
+}
+
+void write_value(JsonWriter& w, const json& v, Kind kind) {
+  switch (kind) {
+    case Kind::String:
+      w.value(v.get<std::string>());
+      return;
+    case Kind::Integer:
+      w.value(v.get<long>());
+      return;
+    case Kind::Number:
+      w.value(number_of(v));
+      return;
+    case Kind::Strings:
+      w.begin_array();
+      for (const json& e : v) w.value(e.get<std::string>());
+      w.end_array();
+      return;
+    case Kind::Integers:
+      w.begin_array();
+      for (const json& e : v) w.value(e.get<long>());
+      w.end_array();
+      return;
+    case Kind::Numbers:
+      w.begin_array();
+      for (const json& e : v) w.value(number_of(e));
+      w.end_array();
+      return;
+    case Kind::NumberRows:
+      w.begin_array();
+      for (const json& row : v) {
+        w.begin_array();
+        for (const json& e : row) w.value(number_of(e));
+        w.end_array();
+      }
+      w.end_array();
+      return;
+  }
+}
+
+struct Part {
+  const json* doc;
+  std::string source;
+  long long begin = 0, end = 0, k = 1, n = 1;
+};
+
+}  // namespace
+
+std::string merge_maps(const std::vector<json>& docs, const std::vector<std::string>& sources,
+                       int precision) {
+  if (docs.empty()) throw UsageError("merge: expected map documents, got none");
+  std::vector<Part> parts;
+  for (size_t d = 0; d < docs.size(); ++d) {
+    const json& doc = docs[d];
+    const std::string src = d < sources.size() ? sources[d] : "document " + std::to_string(d + 1);
+    if (!is_map_document(doc)) throw UsageError(src + ": expected a map document, got another");
+    for (const Key& k : kKeys) {
+      if (!doc.contains(k.name)) {
+        if (k.optional) continue;
+        throw UsageError(src + ": expected the map key \"" + k.name + "\", got none");
+      }
+      if (!kind_ok(doc[k.name], k.kind))
+        throw UsageError(src + ": map key \"" + k.name + "\" has the wrong type");
+    }
+    Part p{&doc, src};
+    const long long rows = static_cast<long long>(doc["y"].size());
+    if (doc["values"].size() != doc["y"].size())
+      throw UsageError(src + ": expected one \"values\" row per \"y\", got " +
+                       std::to_string(doc["values"].size()) + " and " + std::to_string(rows));
+    for (const json& row : doc["values"])
+      if (row.size() != doc["x"].size())
+        throw UsageError(src + ": expected \"values\" rows of " + std::to_string(doc["x"].size()) +
+                         " (one per \"x\"), got " + std::to_string(row.size()));
+    const bool sharded = doc.contains("shard");
+    if (sharded != doc.contains("rows"))
+      throw UsageError(src + ": expected \"shard\" and \"rows\" together, got one of them");
+    if (sharded) {
+      const json& r = doc["rows"];
+      if (!doc["shard"].is_string() || !r.is_array() || r.size() != 2 ||
+          !r[0].is_number_integer() || !r[1].is_number_integer())
+        throw UsageError(src + ": expected \"shard\": \"K/N\" and \"rows\": [begin, end]");
+      const std::string s = doc["shard"].get<std::string>();
+      const size_t slash = s.find('/');
+      try {
+        p.k = std::stoll(s.substr(0, slash));
+        p.n = std::stoll(s.substr(slash + 1));
+      } catch (const std::exception&) {
+        p.k = p.n = 0;
+      }
+      if (slash == std::string::npos || p.k < 1 || p.k > p.n)
+        throw UsageError(src + ": expected \"shard\": \"K/N\", got '" + s.substr(0, 40) + "'");
+      p.begin = r[0].get<long long>();
+      p.end = r[1].get<long long>();
+      if (p.end - p.begin != rows)
+        throw UsageError(src + ": \"rows\" [" + std::to_string(p.begin) + ", " +
+                         std::to_string(p.end) + ") do not match its " + std::to_string(rows) +
+                         " rows of \"y\"");
+    } else {
+      p.end = rows;
+    }
+    parts.push_back(p);
+  }
+  // One map: every key but the concatenated ones the same as in the first document.
+  const Part& first = parts.front();
+  for (const Part& p : parts) {
+    for (const Key& k : kKeys) {
+      if (concatenated(k.name)) continue;
+      const bool a = first.doc->contains(k.name), b = p.doc->contains(k.name);
+      if (a != b || (a && (*first.doc)[k.name] != (*p.doc)[k.name]))
+        throw UsageError(p.source + ": not a part of the same map as " + first.source + " (\"" +
+                         k.name + "\" differs)");
+    }
+    if (p.n != first.n || p.doc->contains("shard") != first.doc->contains("shard"))
+      throw UsageError(
+          p.source + ": not a part of the same map as " + first.source +
+          " (\"shard\" counts differ: " +
+          (p.doc->contains("shard") ? (*p.doc)["shard"].get<std::string>() : "none") + " and " +
+          (first.doc->contains("shard") ? (*first.doc)["shard"].get<std::string>() : "none") + ")");
+  }
+  std::vector<const Part*> order;
+  for (const Part& p : parts) order.push_back(&p);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Part* a, const Part* b) { return a->k < b->k; });
+  const long long n = first.n;
+  if (static_cast<long long>(order.size()) != n || (!first.doc->contains("shard") && n != 1) ||
+      (!first.doc->contains("shard") && order.size() != 1)) {
+    for (size_t i = 1; i < order.size(); ++i)
+      if (order[i]->k == order[i - 1]->k)
+        throw UsageError(order[i]->source + ": shard " + std::to_string(order[i]->k) + "/" +
+                         std::to_string(n) + " given twice (also " + order[i - 1]->source + ")");
+    for (long long k = 1; k <= n; ++k) {
+      bool found = false;
+      for (const Part* p : order) found |= p->k == k;
+      if (!found)
+        throw UsageError("merge: shard " + std::to_string(k) + "/" + std::to_string(n) +
+                         " of the map is missing");
+    }
+    throw UsageError("merge: expected one unsharded map or its shards, got " +
+                     std::to_string(order.size()) + " documents");
+  }
+  for (size_t i = 1; i < order.size(); ++i)
+    if (order[i]->k == order[i - 1]->k)
+      throw UsageError(order[i]->source + ": shard " + std::to_string(order[i]->k) + "/" +
+                       std::to_string(n) + " given twice (also " + order[i - 1]->source + ")");
+  // Rows must tile [0, total) exactly as shard_range cuts it.
+  const long long total = order.back()->end;
+  for (size_t i = 0; i < order.size(); ++i) {
+    const Part& p = *order[i];
+    const long long want_begin = (p.k - 1) * total / n, want_end = p.k * total / n;
+    if (p.begin != want_begin || p.end != want_end)
+      throw UsageError(p.source + ": expected rows [" + std::to_string(want_begin) + ", " +
+                       std::to_string(want_end) + ") for shard " + std::to_string(p.k) + "/" +
+                       std::to_string(n) + " of " + std::to_string(total) + " rows, got [" +
+                       std::to_string(p.begin) + ", " + std::to_string(p.end) + ")");
+  }
+
+  std::string out;
+  JsonWriter w(out, precision);
+  w.begin_object();
+  for (const Key& k : kKeys) {
+    if (!first.doc->contains(k.name)) continue;
+    w.key(k.name);
+    if (!concatenated(k.name)) {
+      write_value(w, (*first.doc)[k.name], k.kind);
+      continue;
+    }
+    w.begin_array();
+    for (const Part* p : order)
+      for (const json& e : (*p->doc)[k.name]) {
+        if (k.kind == Kind::Numbers) {
+          w.value(number_of(e));
+        } else {
+          w.begin_array();
+          for (const json& v : e) w.value(number_of(v));
+          w.end_array();
+        }
+      }
+    w.end_array();
+  }
+  w.end_object();
+  return out;
 }
 
 }  // namespace moro::cli

@@ -1,0 +1,192 @@
+// moro-cli map end to end: every cell against numpy (tests/python/check_map_numpy.py), the 2R
+// closed form through the JSON document, CSV read back, shards and threads byte-identical to one
+// process (through merge_maps' twin, the map document's rows), and the usage errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_cli.hpp"
+
+namespace {
+using moro::test::run_cli;
+using nlohmann::json;
+
+const std::string k2R = moro::test::robot("planar_2r.yaml");
+const std::string kPuma = moro::test::robot("puma560.yaml");
+const std::string kUR5 = moro::test::robot("ur5.yaml");
+
+TEST(MapCli, EveryCellOfEveryMeasureAgreesWithNumpy) {
+  std::vector<std::string> files;
+  for (const char* m : {"manipulability", "sigma-min", "inverse-condition", "condition", "rank"}) {
+    const auto r = run_cli({"map", kUR5, "--over=q2,q3", "--grid=15x11", "--task=position",
+                            "--q=0.3,0,0,-1.1,0.7,0.2", "--range=-pi:pi,-3:3",
+                            std::string("--measure=") + m, "--output=-"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    files.push_back(moro::test::temp_file(r.out, ".json"));
+  }
+  std::string cmd = std::string(MORO_PYTHON3) + " " + MORO_SOURCE_DIR +
+                    "/tests/python/check_map_numpy.py " + kUR5 + " 0,1,2";
+  for (const auto& f : files) cmd += " " + f;
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "numpy oracle failed (or is missing): " << cmd;
+}
+
+TEST(MapCli, Planar2RDocumentHoldsA1A2AbsSinQ2) {
+  // robots/planar_2r.yaml: a1 = a2 = 1 (unit links, its comment and table).
+  const auto r =
+      run_cli({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=5x7", "--range=-1:1,-3:3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json d = json::parse(r.out);
+  EXPECT_EQ(d["over"], json({"q1", "q2"}));
+  EXPECT_EQ(d["units"], json({"rad", "rad"}));
+  EXPECT_EQ(d["measure"], "manipulability");
+  EXPECT_EQ(d["target"], "tool");
+  ASSERT_EQ(d["x"].size(), 5u);
+  ASSERT_EQ(d["y"].size(), 7u);
+  EXPECT_EQ(d["x"][0], -1.0);
+  EXPECT_EQ(d["x"][4], 1.0);
+  for (size_t i = 0; i < 7; ++i)
+    for (size_t j = 0; j < 5; ++j)
+      EXPECT_NEAR(d["values"][i][j].get<double>(), std::abs(std::sin(d["y"][i].get<double>())),
+                  1e-12);
+  // The singular set: q2 = 0 (in the middle cell row of [-3, 3] with 7 rows: a grid line).
+  ASSERT_FALSE(d["singular_segments"].empty());
+  for (const json& g : d["singular_segments"]) {
+    EXPECT_NEAR(g[1].get<double>(), 0, 1e-12);
+    EXPECT_NEAR(g[3].get<double>(), 0, 1e-12);
+  }
+}
+
+TEST(MapCli, DegreesScaleAxesAndUnits) {
+  const auto r = run_cli(
+      {"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=3", "--deg", "--range=-90:90,0:90"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json d = json::parse(r.out);
+  EXPECT_EQ(d["units"], json({"deg", "deg"}));
+  EXPECT_EQ(d["y"], json({0.0, 45.0, 90.0}));
+  EXPECT_NEAR(d["values"][1][0].get<double>(), std::sqrt(0.5), 1e-12);
+}
+
+TEST(MapCli, CsvReadsBackAsTheGrid) {
+  const std::string path = moro::test::temp_file("", ".csv");
+  const auto r = run_cli({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=3x2",
+                          "--range=0:1,0:2", "--measure=condition", "--output=" + path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  std::ifstream f(path);
+  std::vector<std::string> l;
+  for (std::string s; std::getline(f, s);) l.push_back(s);
+  ASSERT_EQ(l.size(), 7u);
+  EXPECT_EQ(l[0], "q1,q2,condition");
+  // Row q2 = 0: singular, condition undefined (empty field); x then y, y outer.
+  EXPECT_EQ(l[1], "0,0,");
+  EXPECT_EQ(l[2], "0.5,0,");
+  EXPECT_EQ(l[3], "1,0,");
+  // q2 = 2: J^T J of the unit 2R is [[2 + 2 cos q2, 1 + cos q2], [1 + cos q2, 1]] (trace T,
+  // determinant sin^2 q2), whatever q1; the condition is sqrt(lambda_max / lambda_min).
+  const double T = 3 + 2 * std::cos(2.0), D = std::pow(std::sin(2.0), 2);
+  const double root = std::sqrt(T * T - 4 * D);
+  const double condition = std::sqrt((T + root) / (T - root));
+  for (int k = 4; k < 7; ++k) {
+    const std::string v = l[k].substr(l[k].rfind(',') + 1);
+    EXPECT_NEAR(std::stod(v), condition, 1e-12 * condition) << l[k];
+  }
+}
+
+TEST(MapCli, ShardsConcatenateToTheWholeMapAndThreadsDoNotMatter) {
+  const std::vector<std::string> base = {
+      "map", kPuma, "--over=q2,q3", "--grid=9x10", "--q=0,0,0,0,0.5,0", "--measure=sigma-min"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return run_cli(a);
+  };
+  const auto one = with({"--threads=1"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(with({"--threads=2"}).out, one.out);
+  const json whole = json::parse(one.out);
+  ASSERT_FALSE(whole["singular_segments"].empty());
+  for (int n : {3, 7}) {
+    json y = json::array(), values = json::array(), segs = json::array();
+    for (int k = 1; k <= n; ++k) {
+      const auto r = with({"--shard=" + std::to_string(k) + "/" + std::to_string(n)});
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const json d = json::parse(r.out);
+      EXPECT_EQ(d["shard"], std::to_string(k) + "/" + std::to_string(n));
+      EXPECT_EQ(d["rows"][0].get<int>(), (k - 1) * 10 / n);
+      EXPECT_EQ(d["rows"][1].get<int>(), k * 10 / n);
+      EXPECT_EQ(d["x"], whole["x"]);
+      for (const auto& v : d["y"]) y.push_back(v);
+      for (const auto& v : d["values"]) values.push_back(v);
+      for (const auto& v : d["singular_segments"]) segs.push_back(v);
+    }
+    EXPECT_EQ(y, whole["y"]) << n << " shards";
+    EXPECT_EQ(values, whole["values"]) << n << " shards";
+    EXPECT_EQ(segs, whole["singular_segments"]) << n << " shards";
+  }
+}
+
+TEST(MapCli, WholeMapSingularIsANote) {
+  const auto r = run_cli({"map", kPuma, "--over=q2,q3", "--grid=4"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: map: the whole map is singular"), std::string::npos) << r.err;
+  EXPECT_EQ(json::parse(r.out)["singular_segments"], json::array());
+}
+
+TEST(MapCli, BadInputIsOneLineAndNothingOnStdout) {
+  struct Case {
+    std::vector<std::string> args;
+    int code;
+    std::vector<std::string> mentions;
+  };
+  const std::vector<Case> cases = {
+      {{"map", k2R}, 2, {"--over"}},
+      {{"map", k2R, "--over=q1"}, 2, {"--over", "two joints"}},
+      {{"map", k2R, "--over=q1,q3"}, 2, {"--over", "q1..q2", "q3"}},
+      {{"map", k2R, "--over=q2,q2"}, 2, {"--over", "q2 twice"}},
+      {{"map", k2R, "--over=q1,q2", "--range=0:1"}, 2, {"--range", "lo:hi,lo:hi"}},
+      {{"map", k2R, "--over=q1,q2", "--range=0:x,0:1"}, 2, {"--range"}},
+      {{"map", k2R, "--over=q1,q2", "--range=1:0,0:1"}, 2, {"--range", "lo < hi"}},
+      {{"map", k2R, "--over=q1,q2", "--grid=1"}, 2, {"--grid", "2..4000", "'1'"}},
+      {{"map", k2R, "--over=q1,q2", "--grid=5x4001"}, 2, {"--grid"}},
+      {{"map", k2R, "--over=q1,q2", "--measure=volume"}, 2, {"--measure", "volume"}},
+      {{"map", k2R, "--over=q1,q2", "--measure=rank", "--log", "--output=a.png"}, 2, {"--log"}},
+      {{"map", k2R, "--over=q1,q2", "--log"}, 2, {"--log", "picture"}},
+      {{"map", k2R, "--over=q1,q2", "--shard=3/2"}, 2, {"--shard", "K/N"}},
+      {{"map", k2R, "--over=q1,q2", "--shard=1/2", "--output=a.png"}, 2, {"--shard", "merge"}},
+      {{"map", k2R, "--over=q1,q2", "--output=a.txt"}, 2, {"--output", "a.txt"}},
+      {{"map", k2R, "--over=q1,q2", "--format=json"}, 2, {"--format"}},
+      {{"map", k2R, "--over=q1,q2", "--q=0"}, 4, {"--q", "2"}},
+      {{"map", k2R, "--over=q1,q2", "--range=0:1,0:1", "--output=/nonexistent/dir/m.json"},
+       5,
+       {"/nonexistent/dir/m.json"}},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_cli(c.args);
+    std::string cmd;
+    for (const auto& a : c.args) cmd += a + " ";
+    EXPECT_EQ(moro::test::error_problems(r, c.code, c.mentions), "") << cmd << "\n" << r.err;
+  }
+}
+
+TEST(MapCli, PrismaticJointWithoutLimitsAsksForRange) {
+  const std::string robot = moro::test::temp_file(
+      "name: rp\njoints:\n  - {type: revolute, a: 1}\n  - {type: prismatic}\n");
+  const auto r = run_cli({"map", robot, "--over=q1,q2", "--task=vx,vy", "--grid=3"});
+  EXPECT_EQ(moro::test::error_problems(r, 2, {"--range", "q2", "prismatic"}), "") << r.err;
+  const auto ok =
+      run_cli({"map", robot, "--over=q1,q2", "--task=vx,vy", "--grid=3", "--range=-1:1,0:2"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(json::parse(ok.out)["units"], json({"rad", "length"}));
+  // The revolute joint without limits: [-pi, pi] and a note saying so.
+  const auto note = run_cli({"map", k2R, "--over=q1,q2", "--grid=3", "--task=vx,vy"});
+  ASSERT_EQ(note.exit_code, 0);
+  EXPECT_NE(note.err.find("q1 has no limits"), std::string::npos) << note.err;
+}
+
+}  // namespace

@@ -1,0 +1,133 @@
+// merge_maps (src/cli/map_merge.hpp): the shards of `moro-cli map --shard=K/N` merge into exactly
+// the text one process prints, for N = 1..8 and any order; parts of different maps, and missing
+// or repeated shards, are refused by name.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "errors.hpp"
+#include "map_merge.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+std::string robot(const std::string& file) {
+  return std::string(MORO_SOURCE_DIR) + "/robots/" + file;
+}
+
+// Runs `moro-cli map ARGS --output=FILE.json` in process and returns what it wrote.
+std::string map_text(std::vector<std::string> args) {
+  static int counter = 0;
+  const std::string path = "/tmp/moro_test_map_merge_" + std::to_string(::getpid()) + "_" +
+                           std::to_string(counter++) + ".json";
+  args.insert(args.begin(), "map");
+  args.push_back("--output=" + path);
+  CLI::App app;
+  moro::cli::Registry registry;
+  moro::cli::add_map(app, registry);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  app.parse(reversed);
+  registry.at(0).run();
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::remove(path.c_str());
+  return ss.str();
+}
+
+const std::vector<std::string> kPumaMap = {robot("puma560.yaml"), "--over=q2,q3",
+                                           "--grid=7x9",          "--q=0,0,0,0,0.5,0",
+                                           "--measure=condition", "--threads=2"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::string& extra) {
+  a.push_back(extra);
+  return a;
+}
+
+TEST(MapMerge, ShardsMergeIntoExactlyTheOneProcessText) {
+  std::string whole = map_text(kPumaMap);
+  ASSERT_FALSE(whole.empty());
+  ASSERT_EQ(whole.back(), '\n');
+  whole.pop_back();
+  ASSERT_NE(whole.find("\"singular_segments\":[["), std::string::npos);
+  ASSERT_EQ(map_text(with(kPumaMap, "--threads=1")), whole + "\n");
+  for (int n = 1; n <= 8; ++n) {
+    std::vector<json> docs;
+    std::vector<std::string> sources;
+    // Given in reverse order: the merge orders them.
+    for (int k = n; k >= 1; --k) {
+      docs.push_back(json::parse(
+          map_text(with(kPumaMap, "--shard=" + std::to_string(k) + "/" + std::to_string(n)))));
+      sources.push_back("shard" + std::to_string(k) + ".json:1");
+      EXPECT_TRUE(moro::cli::is_map_document(docs.back()));
+    }
+    EXPECT_EQ(moro::cli::merge_maps(docs, sources, 0), whole) << n << " shards";
+  }
+  // One unsharded document merges into itself.
+  EXPECT_EQ(moro::cli::merge_maps({json::parse(whole)}, {"whole.json:1"}, 0), whole);
+}
+
+TEST(MapMerge, PrecisionRoundTrips) {
+  const std::vector<std::string> args = with(kPumaMap, "--precision=4");
+  std::string whole = map_text(args);
+  whole.pop_back();
+  const std::vector<json> docs = {json::parse(map_text(with(args, "--shard=2/2"))),
+                                  json::parse(map_text(with(args, "--shard=1/2")))};
+  EXPECT_EQ(moro::cli::merge_maps(docs, {"a", "b"}, 4), whole);
+}
+
+std::string refusal(const std::vector<json>& docs) {
+  std::vector<std::string> sources;
+  for (size_t i = 0; i < docs.size(); ++i) sources.push_back("doc" + std::to_string(i + 1));
+  try {
+    moro::cli::merge_maps(docs, sources, 0);
+  } catch (const moro::cli::UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MapMerge, RefusesPartsThatAreNotOneMap) {
+  const std::vector<std::string> small = {robot("planar_2r.yaml"), "--over=q1,q2", "--task=vx,vy",
+                                          "--grid=3x5", "--range=-1:1,-1:1"};
+  auto shard = [&](const std::string& s, const std::string& extra = "") {
+    std::vector<std::string> a = with(small, "--shard=" + s);
+    if (!extra.empty()) a.push_back(extra);
+    return json::parse(map_text(a));
+  };
+  const json s12 = shard("1/2"), s22 = shard("2/2"), s13 = shard("1/3");
+  EXPECT_EQ(refusal({s12, s22}), "");
+  // A missing shard, a repeated one, shards of different cuts.
+  EXPECT_NE(refusal({s12}).find("shard 2/2 of the map is missing"), std::string::npos)
+      << refusal({s12});
+  EXPECT_NE(refusal({s12, s12}).find("given twice"), std::string::npos) << refusal({s12, s12});
+  EXPECT_NE(refusal({s13, s22}).find("\"shard\" counts differ"), std::string::npos)
+      << refusal({s13, s22});
+  // Another measure, another q.
+  const json other = shard("2/2", "--measure=rank");
+  EXPECT_NE(refusal({s12, other}).find("doc2: not a part of the same map as doc1 (\"measure\""),
+            std::string::npos)
+      << refusal({s12, other});
+  const json moved = shard("2/2", "--q=0,0.5");
+  EXPECT_NE(refusal({s12, moved}).find("(\"q\" differs)"), std::string::npos);
+  // Rows that do not tile the map as its shards would.
+  json bad_rows = s22;
+  bad_rows["rows"][0] = 3;
+  EXPECT_NE(refusal({s12, bad_rows}).find("rows"), std::string::npos) << refusal({s12, bad_rows});
+  // Values and y out of step; not a map at all.
+  json short_values = s22;
+  short_values["values"].erase(0);
+  EXPECT_NE(refusal({s12, short_values}).find("one \"values\" row per \"y\""), std::string::npos);
+  EXPECT_NE(refusal({json{{"count", 3}}}).find("expected a map document"), std::string::npos);
+  EXPECT_NE(refusal({}).find("got none"), std::string::npos);
+}
+
+}  // namespace
