@@ -266,6 +266,12 @@ void write_csv(const Setup& s, const MapRows& rows, int precision, std::string& 
     }
 }
 
+// -0 would print as "-0", which a JSON reader takes for the integer 0: merge_maps could then not
+// give back the same text. x + 0.0 is +0 for x = -0 and x otherwise.
+double no_negative_zero(double v) {
+  return v + 0.0;
+}
+
 void write_document(const Setup& s, const TaskAnalysis& a, const MapRows& rows,
                     const std::vector<std::string>& over, bool sharded, const Shard& shard,
                     int precision, std::string& out) {
@@ -282,29 +288,34 @@ void write_document(const Setup& s, const TaskAnalysis& a, const MapRows& rows,
   w.key("units").strings(
       {unit_name(s.robot, sp.x.joint, ux != 1.0), unit_name(s.robot, sp.y.joint, uy != 1.0)});
   w.key("x").begin_array();
-  for (int j = 0; j < cols; ++j) w.value(sp.x.value(j) / ux);
+  for (int j = 0; j < cols; ++j) w.value(no_negative_zero(sp.x.value(j) / ux));
   w.end_array();
   w.key("y").begin_array();
-  for (int i = rows.row_begin; i < rows.row_end; ++i) w.value(sp.y.value(i) / uy);
+  for (int i = rows.row_begin; i < rows.row_end; ++i) w.value(no_negative_zero(sp.y.value(i) / uy));
   w.end_array();
   w.key("measure").value(map_measure_name(sp.measure));
   w.key("task").strings(s.task.names());
   write_target(w, s.target);
   w.key("frame").value(frame_name(s.frame));
-  w.key("q").vector(s.q_given);
+  w.key("q").vector((s.q_given.array() + 0.0).matrix());
   w.key("rank_max").value(a.rank_max());
   w.key("tolerance").value(a.tolerance());
   w.key("values").begin_array();
   for (int i = rows.row_begin; i < rows.row_end; ++i) {
     w.begin_array();
     for (int j = 0; j < cols; ++j)
-      w.value(rows.values[static_cast<size_t>(i - rows.row_begin) * cols + j]);
+      w.value(no_negative_zero(rows.values[static_cast<size_t>(i - rows.row_begin) * cols + j]));
     w.end_array();
   }
   w.end_array();
   w.key("singular_segments").begin_array();
   for (const MapSegment& g : rows.singular)
-    w.begin_array().value(g.x0 / ux).value(g.y0 / uy).value(g.x1 / ux).value(g.y1 / uy).end_array();
+    w.begin_array()
+        .value(no_negative_zero(g.x0 / ux))
+        .value(no_negative_zero(g.y0 / uy))
+        .value(no_negative_zero(g.x1 / ux))
+        .value(no_negative_zero(g.y1 / uy))
+        .end_array();
   w.end_array();
   if (sharded) {
     w.key("shard").value(shard.text());
@@ -382,7 +393,7 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
     draw_map(text, picture);
     return;
   }
-  text += '\n';
+  if (kind == OutputKind::Json) text += '\n';
   if (o.output == "-") {
     Output out;
     out.buffer() = std::move(text);

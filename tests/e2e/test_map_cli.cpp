@@ -190,3 +190,23 @@ TEST(MapCli, PrismaticJointWithoutLimitsAsksForRange) {
 }
 
 }  // namespace
+
+namespace {
+
+// PICTURE TEST: needs the real src/cli/picture.cpp and moro-cli-map (the picture part). On the map
+// branch alone picture.cpp is a placeholder that refuses to draw, and the test is skipped.
+TEST(MapCli, PngOutputIsAPngFileAndNothingOnStdout) {
+  const std::string path = moro::test::temp_file("", ".png");
+  const auto r = run_cli({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=20",
+                          "--size=300x200", "--output=" + path});
+  if (r.exit_code != 0 && r.err.find("(placeholder)") != std::string::npos)
+    GTEST_SKIP() << "src/cli/picture.cpp is the placeholder: " << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  std::ifstream f(path, std::ios::binary);
+  std::string head(8, '\0');
+  f.read(&head[0], 8);
+  EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+}  // namespace

@@ -43,9 +43,8 @@ std::string map_text(std::vector<std::string> args) {
   return ss.str();
 }
 
-const std::vector<std::string> kPumaMap = {robot("puma560.yaml"), "--over=q2,q3",
-                                           "--grid=7x9",          "--q=0,0,0,0,0.5,0",
-                                           "--measure=condition", "--threads=2"};
+const std::vector<std::string> kPumaMap = {robot("puma560.yaml"), "--over=q2,q3", "--grid=7x9",
+                                           "--q=0,0,0,0,0.5,0", "--measure=condition"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::string& extra) {
   a.push_back(extra);
@@ -53,7 +52,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::string& ext
 }
 
 TEST(MapMerge, ShardsMergeIntoExactlyTheOneProcessText) {
-  std::string whole = map_text(kPumaMap);
+  std::string whole = map_text(with(kPumaMap, "--threads=2"));
   ASSERT_FALSE(whole.empty());
   ASSERT_EQ(whole.back(), '\n');
   whole.pop_back();
