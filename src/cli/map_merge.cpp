@@ -202,26 +202,18 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
   std::stable_sort(order.begin(), order.end(),
                    [](const Part* a, const Part* b) { return a->k < b->k; });
   const long long n = first.n;
-  if (static_cast<long long>(order.size()) != n || (!first.doc->contains("shard") && n != 1) ||
-      (!first.doc->contains("shard") && order.size() != 1)) {
-    for (size_t i = 1; i < order.size(); ++i)
-      if (order[i]->k == order[i - 1]->k)
-        throw UsageError(order[i]->source + ": shard " + std::to_string(order[i]->k) + "/" +
-                         std::to_string(n) + " given twice (also " + order[i - 1]->source + ")");
-    for (long long k = 1; k <= n; ++k) {
-      bool found = false;
-      for (const Part* p : order) found |= p->k == k;
-      if (!found)
-        throw UsageError("merge: shard " + std::to_string(k) + "/" + std::to_string(n) +
-                         " of the map is missing");
-    }
-    throw UsageError("merge: expected one unsharded map or its shards, got " +
-                     std::to_string(order.size()) + " documents");
-  }
+  if (!first.doc->contains("shard") && order.size() != 1)
+    throw UsageError("merge: expected one unsharded map or the shards of one map, got " +
+                     std::to_string(order.size()) + " maps without \"shard\" (" + first.source +
+                     ", " + order[1]->source + ", ...)");
   for (size_t i = 1; i < order.size(); ++i)
     if (order[i]->k == order[i - 1]->k)
       throw UsageError(order[i]->source + ": shard " + std::to_string(order[i]->k) + "/" +
                        std::to_string(n) + " given twice (also " + order[i - 1]->source + ")");
+  for (long long k = 1, i = 0; k <= n; ++k, ++i)
+    if (i >= static_cast<long long>(order.size()) || order[static_cast<size_t>(i)]->k != k)
+      throw UsageError("merge: shard " + std::to_string(k) + "/" + std::to_string(n) +
+                       " of the map is missing");
   // Rows must tile [0, total) exactly as shard_range cuts it.
   const long long total = order.back()->end;
   for (size_t i = 0; i < order.size(); ++i) {

@@ -126,6 +126,11 @@ TEST(MapMerge, RefusesPartsThatAreNotOneMap) {
   short_values["values"].erase(0);
   EXPECT_NE(refusal({s12, short_values}).find("one \"values\" row per \"y\""), std::string::npos);
   EXPECT_NE(refusal({json{{"count", 3}}}).find("expected a map document"), std::string::npos);
+  const json whole = json::parse(map_text(small));
+  EXPECT_NE(refusal({whole, whole}).find("got 2 maps without \"shard\""), std::string::npos)
+      << refusal({whole, whole});
+  EXPECT_NE(refusal({whole, s22}).find("\"shard\" counts differ"), std::string::npos)
+      << refusal({whole, s22});
   EXPECT_NE(refusal({}).find("got none"), std::string::npos);
 }
 
