@@ -1,6 +1,6 @@
-// Maps of a measure of the task Jacobian over two joints, the others fixed (docs/maps.md): the
-// grid of values, and the singular set in it as segments, found by contouring a signed indicator
-// of singularity on the grid and refined onto the set along the cell edges.
+// Maps of a measure of the task Jacobian over two joints, the others fixed (docs/cli.md, "moro-cli
+// map"): the grid of values, and the singular set in it as segments, found by contouring a signed
+// indicator of singularity on the grid and refined onto the set along the cell edges.
 #pragma once
 
 #include <Eigen/Core>
