@@ -197,8 +197,8 @@ namespace {
 // branch alone picture.cpp is a placeholder that refuses to draw, and the test is skipped.
 TEST(MapCli, PngOutputIsAPngFileAndNothingOnStdout) {
   const std::string path = moro::test::temp_file("", ".png");
-  const auto r = run_cli({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=20",
-                          "--size=300x200", "--output=" + path});
+  const auto r = run_cli({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=20", "--size=300x200",
+                          "--output=" + path});
   if (r.exit_code != 0 && r.err.find("(placeholder)") != std::string::npos)
     GTEST_SKIP() << "src/cli/picture.cpp is the placeholder: " << r.err;
   ASSERT_EQ(r.exit_code, 0) << r.err;
