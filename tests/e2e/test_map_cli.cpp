@@ -62,6 +62,18 @@ TEST(MapCli, Planar2RDocumentHoldsA1A2AbsSinQ2) {
   }
 }
 
+TEST(MapCli, JointsByNameFromTheRobotFile) {
+  const auto r = run_cli({"map", kPuma, "--over=elbow,shoulder", "--grid=2", "--q=0,0,0,0,1,0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json d = json::parse(r.out);
+  EXPECT_EQ(d["over"], json({"elbow", "shoulder"}));
+  EXPECT_EQ(d["joints"], json({3, 2}));
+  EXPECT_EQ(d["names"], json({"elbow", "shoulder"}));
+  // x is q3 over its limits [-225, 45] deg, y is q2 over [-45, 225] deg.
+  EXPECT_NEAR(d["x"][0].get<double>(), -225 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(d["y"][1].get<double>(), 225 * M_PI / 180, 1e-12);
+}
+
 TEST(MapCli, DegreesScaleAxesAndUnits) {
   const auto r = run_cli(
       {"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=3", "--deg", "--range=-90:90,0:90"});
@@ -162,6 +174,9 @@ TEST(MapCli, BadInputIsOneLineAndNothingOnStdout) {
       {{"map", k2R, "--over=q1,q2", "--output=a.txt"}, 2, {"--output", "a.txt"}},
       {{"map", k2R, "--over=q1,q2", "--format=json"}, 2, {"--format"}},
       {{"map", k2R, "--over=q1,q2", "--q=0"}, 4, {"--q", "2"}},
+      {{"map", kPuma, "--over=q2,q3", "--range=-3:3,-1:0", "--strict-limits"},
+       4,
+       {"--range", "q2", "beyond its limits"}},
       {{"map", k2R, "--over=q1,q2", "--range=0:1,0:1", "--output=/nonexistent/dir/m.json"},
        5,
        {"/nonexistent/dir/m.json"}},
