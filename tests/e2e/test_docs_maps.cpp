@@ -5,8 +5,11 @@
 // drawn again. Each PNG is checked to exist at the documented size, and the document to show
 // exactly the listed pictures, one per measure for each robot.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -110,6 +113,41 @@ TEST(DocsMaps, TheDocumentShowsEachListedPictureOncePerMeasureAndRobot) {
   ASSERT_EQ(measures.size(), 2u);  // the Puma 560 and the UR5
   for (const auto& [robot, m] : measures) EXPECT_EQ(m, all) << robot;
 }
+
+// The ```sh blocks of docs/maps.md and docs/scaling.md run as written, each block as one shell
+// script in a scratch folder with the robots (the shard-and-merge recipes are the tested ones).
+void expect_sh_blocks_run(const std::string& doc) {
+  std::stringstream ss(read_file(MORO_SOURCE_DIR "/docs/" + doc));
+  std::vector<std::string> blocks;
+  std::string line, *open = nullptr;
+  while (std::getline(ss, line)) {
+    if (line.rfind("```", 0) == 0) {
+      if (open)
+        open = nullptr;
+      else if (line == "```sh")
+        open = &blocks.emplace_back();
+      continue;
+    }
+    if (open) *open += line + "\n";
+  }
+  ASSERT_GE(blocks.size(), 1u) << doc;
+  char dir[] = "/tmp/moro_docs_XXXXXX";
+  ASSERT_TRUE(mkdtemp(dir));
+  const std::string cli = MORO_CLI;
+  ASSERT_EQ(symlink(MORO_SOURCE_DIR "/robots", (std::string(dir) + "/robots").c_str()), 0);
+  const std::string setup = std::string("set -e\ncd ") + dir +
+                            "\nexport PATH=" + cli.substr(0, cli.rfind('/')) + ":$PATH\n";
+  for (const std::string& b : blocks) {
+    const std::string script = moro::test::temp_file(setup + b, ".sh");
+    const int status = std::system(("sh " + script + " >/dev/null 2>&1").c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "docs/" << doc << " block:\n"
+                                                               << b;
+  }
+  std::system((std::string("rm -rf ") + dir).c_str());
+}
+
+TEST(DocsMaps, MapsDocExamplesRun) { expect_sh_blocks_run("maps.md"); }
+TEST(DocsMaps, ScalingDocExamplesRun) { expect_sh_blocks_run("scaling.md"); }
 
 }  // namespace test_docs_maps
 

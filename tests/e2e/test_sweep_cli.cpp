@@ -152,39 +152,6 @@ TEST(SweepCli, MergeRefusesShardsThatDoNotBelongTogether) {
             output_of({"sweep", k2R, "--samples=50", "--task=vx,vy", "--format=json"}));
 }
 
-// docs/scaling.md's ```sh blocks run as written (in a scratch folder with the robots), so the
-// documented shard-and-merge recipe is the one that is tested.
-TEST(SweepCli, ScalingDocExamplesRun) {
-  std::ifstream in(MORO_SOURCE_DIR "/docs/scaling.md");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::vector<std::string> blocks;
-  std::string line, *open = nullptr;
-  while (std::getline(ss, line)) {
-    if (line.rfind("```", 0) == 0) {
-      if (open)
-        open = nullptr;
-      else if (line == "```sh")
-        open = &blocks.emplace_back();
-      continue;
-    }
-    if (open) *open += line + "\n";
-  }
-  ASSERT_GE(blocks.size(), 1u);
-  char dir[] = "/tmp/moro_scaling_XXXXXX";
-  ASSERT_TRUE(mkdtemp(dir));
-  const std::string cli = MORO_CLI;
-  ASSERT_EQ(symlink(MORO_SOURCE_DIR "/robots", (std::string(dir) + "/robots").c_str()), 0);
-  const std::string setup = std::string("set -e\ncd ") + dir +
-                            "\nexport PATH=" + cli.substr(0, cli.rfind('/')) + ":$PATH\n";
-  for (const std::string& b : blocks) {
-    const std::string script = moro::test::temp_file(setup + b, ".sh");
-    const int status = std::system(("sh " + script + " >/dev/null 2>&1").c_str());
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "docs/scaling.md block:\n" << b;
-  }
-  std::system((std::string("rm -rf ") + dir).c_str());
-}
-
 }  // namespace
 
 }  // namespace unity_test_sweep_cli
