@@ -56,10 +56,6 @@ std::vector<double> parse_thresholds(const std::string& text) {
 }
 
 SweepReport run(const SweepOptions& o) {
-  if (o.common.fmt() == Format::Csv)
-    throw UsageError(
-        "--format: csv is not offered by sweep (it prints one summary, not rows); "
-        "use table or json");
   if (o.samples_option->count() && o.grid_option->count())
     throw UsageError("--grid: not with --samples (a grid of K points per joint, or N samples)");
   if (o.samples < 1 || o.samples > (1LL << 62))
@@ -154,6 +150,21 @@ void add_sweep(CLI::App& app, Registry& registry) {
   CLI::App* sub = app.add_subcommand(
       "sweep", "rank measures of a task Jacobian over the joint space, summarised");
   add_common_options(sub, o->common, /*with_q=*/false);
+  // One summary, not a stream of configurations: no CSV rows, and every sample is within the
+  // limits (nothing for --strict-limits to refuse).
+  sub->remove_option(sub->get_option("--format"));
+  sub->remove_option(sub->get_option("--strict-limits"));
+  sub->add_option("-f,--format", o->common.format, "output format: table (for people) or json")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            return v == "table" || v == "json"
+                       ? ""
+                       : "expected table or json (a sweep prints one summary, not CSV rows), "
+                         "got '" +
+                             v.substr(0, 40) + "'";
+          },
+          "table|json"))
+      ->capture_default_str();
   add_task_option(sub, o->task);
   add_target_options(sub, o->target);
   add_tol_option(sub, o->task);

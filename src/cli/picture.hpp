@@ -8,8 +8,8 @@
 namespace moro::cli {
 
 struct PictureOptions {
-  std::string path;     // the file to write; its extension gives the format
-  int width = 800;      // pixels (PNG) or points (SVG, PDF)
+  std::string path;  // the file to write; its extension gives the format
+  int width = 800;   // pixels (PNG) or points (SVG, PDF)
   int height = 600;
   bool log_scale = false;  // colour by log10 of the value (not for the rank measure)
 };

@@ -63,7 +63,7 @@ TEST(SweepCli, Planar2RGridCountsTheSingularRowsExactly) {
 }
 
 TEST(SweepCli, ShardsMergeIntoExactlyWhatOneProcessPrints) {
-  for (const std::string& method : {"--exact-limit=100000", "--exact-limit=0"}) {
+  for (const char* method : {"--exact-limit=100000", "--exact-limit=0"}) {
     const std::vector<std::string> base = {
         "sweep", kPuma, "--samples=3001", "--workspace", "--task=position", method};
     std::vector<std::string> args = base;
