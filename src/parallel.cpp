@@ -1,5 +1,7 @@
 #include "moro/parallel.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -11,6 +13,10 @@
 namespace moro {
 
 int default_threads() {
+  // The CPUs this process may run on (taskset, a Slurm allocation, a container's cpuset), not
+  // all of the machine's: more threads than those only take turns.
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
   return std::max(1u, std::thread::hardware_concurrency());
 }
 

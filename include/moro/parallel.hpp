@@ -9,7 +9,8 @@
 
 namespace moro {
 
-// The number of threads "all cores" means here: std::thread::hardware_concurrency(), at least 1.
+// The number of threads "all cores" means here: the CPUs this process may run on (its affinity
+// mask, as taskset or a Slurm allocation set it), at least 1.
 int default_threads();
 
 // Calls work(worker, begin, end) for consecutive chunks [begin, end) of [0, count), each at most
