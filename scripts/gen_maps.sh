@@ -29,7 +29,7 @@ manifest=$out/MANIFEST.new
       # shellcheck disable=SC2086  # options are words on purpose
       "$cli" map $options --measure="$m" "${look[@]}" --output="$out/$picture"
       # shellcheck disable=SC2086
-      hash=$("$cli" map $options --measure="$m" --output=- | sha256sum | cut -c1-64)
+      hash=$("$cli" map $options --measure="$m" --precision=10 --output=- | sha256sum | cut -c1-64)
       echo "$picture|$hash|$options --measure=$m"
     done
   done

@@ -81,6 +81,7 @@ TEST(DocsMaps, EveryPictureIsOfTheGridItsCommandComputesNow) {
   ASSERT_FALSE(entries.empty());
   for (const Entry& e : entries) {
     std::vector<std::string> args = e.args;
+    args.push_back("--precision=10");  // as scripts/gen_maps.sh hashes it
     args.push_back("--output=-");
     const auto r = run_cli(args);
     ASSERT_EQ(r.exit_code, 0) << e.picture << ": " << r.err;
