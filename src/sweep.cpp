@@ -146,7 +146,10 @@ double LogHistogram::quantile(double p) const {
 }
 
 double MeasureSummary::quantile(double p, bool exact_mode) const {
-  if (!exact_mode) return sketch.quantile(p);
+  // A bin's centre can lie beyond the exact extremes (all values 1: centre 1.0005); every true
+  // quantile lies within them, so clamping keeps the error bound.
+  if (!exact_mode)
+    return count ? std::clamp(sketch.quantile(p), min.value, max.value) : sketch.quantile(p);
   return linear_quantile(exact.size(), p, [&](std::uint64_t j) { return exact[j]; });
 }
 
@@ -259,7 +262,9 @@ SweepSummary run_sweep(const TaskAnalysis& prototype, const SweepSpec& spec, con
         s.hi = s.hi.cwiseMax(p);
         std::uint64_t key = 0;
         for (int c = 0; c < 3; ++c) {
-          const double f = std::floor((p(c) - origin(c)) / voxel);
+          // Voxel centres on origin + voxel * (i, j, k): positions on a lattice of that spacing
+          // (a grid sweep of a Cartesian arm) sit at centres, far from the round-off of faces.
+          const double f = std::floor((p(c) - origin(c)) / voxel + 0.5);
           const long long v = static_cast<long long>(std::clamp(f, -1e7, 1e7)) + kVoxelOffset;
           if (v < 0 || v >= 2 * kVoxelOffset)
             throw std::invalid_argument("the voxel size is too small for this arm's reach");

@@ -20,6 +20,10 @@
 
 namespace moro {
 
+// The largest exact_limit: exact mode keeps every value (5 doubles per configuration, in memory and
+// in a shard's "sketch"), so it is for small sweeps only.
+constexpr long long kMaxExactLimit = 1000000;
+
 struct SweepSpec {
   std::uint64_t seed = 1;
   long long samples = 0;  // uniform random samples within the limits (when grid == 0)
@@ -110,7 +114,8 @@ struct MeasureSummary {
   std::vector<double> exact;  // every value, in exact mode (sorted by finish())
   LogHistogram sketch;        // in sketch mode
   SweepExtreme min, max;
-  double quantile(double p, bool exact_mode) const;  // NaN when count = 0
+  // NaN when count = 0; sketch quantiles are clamped to the exact [min, max].
+  double quantile(double p, bool exact_mode) const;
 };
 
 // A sweep's summary: order-free parts only, so merging the summaries of disjoint index sets in
@@ -124,7 +129,7 @@ struct SweepSummary {
   // --workspace: target positions (world frame) and the voxels they fall in.
   bool workspace = false;
   double voxel = 0;
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // voxel grid origin: the base origin
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // a voxel centre: the base origin
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY),
                   hi = Eigen::Vector3d::Constant(-INFINITY);
   std::unordered_set<std::uint64_t> voxels;  // packed (ix, iy, iz), 21 bits each, offset 2^20
