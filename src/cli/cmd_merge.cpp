@@ -2,6 +2,8 @@
 // line) put together into exactly what one process would have printed.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -39,9 +41,20 @@ void read_documents(std::istream& in, const std::string& name, std::vector<Input
     Input i{nlohmann::json(), name + ":" + std::to_string(n)};
     try {
       i.doc = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception&) {
+    } catch (const nlohmann::json::exception& e) {
+      // nlohmann's text without its "[json.exception...]" tag and, for syntax errors, with the
+      // byte position (the line is the record).
+      std::string reason = e.what();
+      reason = reason.substr(reason.find(']') + 1);
+      reason = reason.substr(reason.find_first_not_of(' '));
+      if (const auto* p = dynamic_cast<const nlohmann::json::parse_error*>(&e)) {
+        const size_t colon = reason.find(": ");
+        reason = "at byte " + std::to_string(p->byte) + ": " +
+                 (colon == std::string::npos ? reason : reason.substr(colon + 2));
+      }
       throw ConfigError(i.source + ": expected one JSON document per line, got '" +
-                        line.substr(0, 40) + "'");
+                        line.substr(0, 40) + (line.size() > 40 ? "...'" : "'") + " (" + reason +
+                        ")");
     }
     if (!i.doc.is_object())
       throw ConfigError(i.source + ": expected a JSON object (a shard's output), got " +
@@ -97,6 +110,12 @@ std::string merge_sweeps(const std::vector<Input>& inputs, const MergeOptions& o
   if (count)
     throw UsageError("missing " + std::to_string(count) + " of " + std::to_string(first.shard->n) +
                      " shards: " + missing + (count > 5 ? ", ..." : ""));
+  for (size_t i = 1; i < reports.size(); ++i)
+    if (reports[i].summary.voxel != first.summary.voxel ||
+        reports[i].summary.origin != first.summary.origin)
+      throw ConfigError(inputs[i].source +
+                        ": \"sketch.workspace\": expected the voxel edge and origin of " +
+                        inputs[0].source + ", got others");
   SweepReport merged = reports.front();
   merged.shard.reset();
   for (size_t i = 1; i < reports.size(); ++i) {
@@ -104,7 +123,21 @@ std::string merge_sweeps(const std::vector<Input>& inputs, const MergeOptions& o
     merged.q_of.insert(reports[i].q_of.begin(), reports[i].q_of.end());
   }
   merged.summary.finish();
-  return o.format == "table" ? sweep_table(merged, o.precision) : sweep_json(merged, o.precision);
+  try {
+    return o.format == "table" ? sweep_table(merged, o.precision) : sweep_json(merged, o.precision);
+  } catch (const nlohmann::json::exception&) {  // only if report_from_document missed a case
+    throw ConfigError(inputs[0].source + ": a malformed \"sketch.spec\"");
+  } catch (const std::out_of_range&) {
+    throw ConfigError(inputs[0].source + ": a malformed \"sketch\"");
+  }
+}
+
+// ".json" in any case, as picture extensions are.
+bool is_json_path(const std::string& path) {
+  if (path.size() <= 5) return false;
+  std::string ext = path.substr(path.size() - 5);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".json";
 }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -117,13 +150,12 @@ void write_file(const std::string& path, const std::string& text) {
 void run(const MergeOptions& o) {
   std::vector<Input> inputs;
   std::vector<std::string> files = o.files;
-  if (files.empty()) {
-    if (isatty(0))
-      throw UsageError(
-          "no input: give shard output FILEs, or pipe them in (see 'moro-cli merge "
-          "--help')");
-    files.push_back("-");
-  }
+  if (files.empty()) files.push_back("-");
+  // A terminal on stdin would wait for typed JSON: refuse, as for the missing --q elsewhere.
+  if (std::find(files.begin(), files.end(), "-") != files.end() && isatty(0))
+    throw UsageError(
+        "no input on stdin (a terminal): give shard output FILEs, or pipe them in (see "
+        "'moro-cli merge --help')");
   for (const std::string& f : files) {
     if (f == "-") {
       read_documents(std::cin, "stdin", inputs);
@@ -136,11 +168,15 @@ void run(const MergeOptions& o) {
   if (inputs.empty()) throw ConfigError(files.front() + ": no shard outputs to merge (empty)");
   const bool maps = is_map_document(inputs.front().doc);
   for (const Input& in : inputs) {
-    if (is_map_document(in.doc) != maps || (!maps && !is_sweep_document(in.doc)))
-      throw UsageError(in.source + ": expected " +
-                       (maps ? std::string("a map shard like ") + inputs.front().source
-                             : std::string("a sweep or map shard (JSON output with --shard)")) +
-                       ", got another kind of document");
+    // Neither kind: not a shard at all (exit 4, like a line that is not JSON); the other kind:
+    // shards that do not belong together (exit 2, like another seed).
+    if (!is_map_document(in.doc) && !is_sweep_document(in.doc))
+      throw ConfigError(in.source +
+                        ": expected a sweep or map shard (JSON output with --shard), got an "
+                        "object without their keys");
+    if (is_map_document(in.doc) != maps)
+      throw UsageError(in.source + ": expected a " + (maps ? "map" : "sweep") + " shard like " +
+                       inputs.front().source + ", got a " + (maps ? "sweep" : "map") + " shard");
   }
   Output out;
   if (maps) {
@@ -160,7 +196,7 @@ void run(const MergeOptions& o) {
       p.log_scale = o.log_scale;
       parse_picture_size(o.size, p);
       draw_map(text, p);
-    } else if (o.output.size() > 5 && o.output.substr(o.output.size() - 5) == ".json") {
+    } else if (is_json_path(o.output)) {
       write_file(o.output, text);
     } else {
       throw UsageError("--output: expected a .json, .png, .svg or .pdf file or '-', got '" +
@@ -198,8 +234,9 @@ void add_merge(CLI::App& app, Registry& registry) {
   sub->footer(
       "Every shard of the run must be there exactly once, and all must come from the same\n"
       "command (robot, task, seed, samples or grid, thresholds, ...), else exit 2 naming the\n"
-      "FILE:LINE; a line that is not a shard's JSON output is exit 4. The merged sweep is\n"
-      "byte for byte what one process prints (\"shard\": null). See docs/scaling.md.\n\n"
+      "FILE:LINE; a line that is not a shard's JSON output, or a damaged one, is exit 4. The\n"
+      "merged sweep is byte for byte what one process prints (\"shard\": null). See\n"
+      "docs/scaling.md.\n\n"
       "Examples:\n"
       "  moro-cli merge part1.json part2.json part3.json\n"
       "  cat part*.json | moro-cli merge --format=table\n"

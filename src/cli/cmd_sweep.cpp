@@ -48,6 +48,11 @@ std::vector<double> parse_thresholds(const std::string& text) {
         !std::isfinite(v) || v <= 0)
       throw UsageError("--thresholds: expected positive numbers separated by commas, got '" +
                        item.substr(0, 40) + "' at position " + std::to_string(i));
+    // A repeat would print the same JSON key twice (parsers keep one).
+    for (size_t r = 0; r < out.size(); ++r)
+      if (out[r] == v)
+        throw UsageError("--thresholds: '" + item.substr(0, 40) + "' at position " +
+                         std::to_string(i) + " repeats position " + std::to_string(r + 1));
     out.push_back(v);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -150,10 +155,13 @@ void add_sweep(CLI::App& app, Registry& registry) {
   CLI::App* sub = app.add_subcommand(
       "sweep", "rank measures of a task Jacobian over the joint space, summarised");
   add_common_options(sub, o->common, /*with_q=*/false);
-  // One summary, not a stream of configurations: no CSV rows, and every sample is within the
-  // limits (nothing for --strict-limits to refuse).
+  // One summary, not a stream of configurations: no CSV rows, every sample is within the limits
+  // (nothing for --strict-limits to refuse), and the table has no colours.
   sub->remove_option(sub->get_option("--format"));
   sub->remove_option(sub->get_option("--strict-limits"));
+  sub->remove_option(sub->get_option("--color"));
+  sub->get_option("--deg")->description(
+      "the q of min and max (where the extremes are) in degrees for revolute joints");
   sub->add_option("-f,--format", o->common.format, "output format: table (for people) or json")
       ->check(CLI::Validator(
           [](std::string& v) -> std::string {
@@ -200,8 +208,8 @@ void add_sweep(CLI::App& app, Registry& registry) {
           "UINT"))
       ->capture_default_str();
   sub->add_option("--thresholds", o->thresholds,
-                  "condition thresholds, comma-separated: condition_above gives the fraction "
-                  "above each (singular configurations count as above)")
+                  "condition thresholds, comma-separated, no repeats: condition_above gives the "
+                  "fraction above each (an infinite condition, rank < min(m,n), counts as above)")
       ->capture_default_str();
   sub->add_flag("--workspace", o->workspace,
                 "add the target positions' bounding box and the number of occupied voxels "
@@ -214,14 +222,16 @@ void add_sweep(CLI::App& app, Registry& registry) {
                   "compute part K of N (K/N) and add the \"sketch\" merge needs to the JSON");
   sub->add_option("--exact-limit", o->exact_limit,
                   "exact quantiles for at most this many configurations, else the log-histogram "
-                  "sketch (0: always the sketch)")
-      ->check(CLI::Range(0LL, 10000000LL))
+                  "sketch (0: always the sketch; at most 1000000)")
+      ->check(CLI::Range(0LL, kMaxExactLimit))
       ->capture_default_str();
   sub->footer(
       "Configuration i of a random sweep is a function of (seed, i) only (docs/cli.md gives the\n"
       "formula), so shards, threads and reruns see the same samples; the summary does not depend\n"
       "on --threads or on how the run was cut into --shard parts (moro-cli merge puts shards\n"
-      "together). singular = rank < rank_max; condition is infinite where rank < min(m,n).\n"
+      "together). singular = rank < rank_max; condition is infinite where rank < min(m,n)\n"
+      "(everywhere when rank_max < min(m,n): a note says so). --workspace counts the voxels the\n"
+      "samples hit: a lower bound of the reachable set's, growing with N.\n"
       "Joints without limits are swept over [-pi, pi]. Scaling out: docs/scaling.md.\n\n"
       "Examples:\n"
       "  moro-cli sweep robots/planar_2r.yaml --samples=1000 --task=vx,vy\n"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "json_writer.hpp"
@@ -10,13 +11,29 @@
 namespace moro::cli {
 
 namespace {
+using nlohmann::json;
+
 constexpr double kLevels[] = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
 constexpr const char* kLevelKeys[] = {"0.01", "0.05", "0.25", "0.5", "0.75", "0.95", "0.99"};
 constexpr const char* kSketchMethod =
-    "sketch: log histogram, bins of relative width 1e-3 (each quantile within 5e-4 relative of a "
-    "value whose rank is off by at most one bin's count)";
+    "sketch: log histogram, bins of relative width 1e-3 over [1e-300, 1e300] (each quantile "
+    "within 5e-4 relative of a value whose rank is off by at most one bin's count; values "
+    "beyond that range are counted in its end bins)";
+constexpr const char* kVoxelsNote =
+    "voxels the samples hit: a lower bound of the reachable set's count, growing with the "
+    "number of samples until every reachable voxel is hit";
 
-using nlohmann::json;
+// Why condition is infinite at every configuration, when it is; empty otherwise.
+std::string condition_note(const json& spec) {
+  const size_t m = spec.at("task").size(), n = spec.at("revolute").size();
+  const int rank_max = spec.at("rank_max").get<int>();
+  if (static_cast<size_t>(rank_max) >= std::min(m, n)) return "";
+  return "condition is infinite at every configuration: rank_max " + std::to_string(rank_max) +
+         " < min(m, n) = " + std::to_string(std::min(m, n)) +
+         ", the task has a direction the arm can never move in; that is not singular (rank < "
+         "rank_max)";
+}
+
 
 std::string key_text(double v) {
   std::string s;
@@ -108,17 +125,141 @@ json sketch_json(const SweepReport& r) {
   return out;
 }
 
-double number_or_inf(const json& j) {
-  return j.is_null() ? INFINITY : j.get<double>();
+// Reading a shard back: every field merge uses is checked against the shard's spec, so a damaged
+// or hand-edited line is refused (exit 4 naming it) rather than merged into wrong numbers.
+// Integers are checked for type and range before get<>() (a float cast out of range is UB).
+std::string where(const std::string& path) {
+  return "\"" + path + "\"";
 }
 
-SweepExtreme read_extreme(const json& j, std::map<long long, Eigen::VectorXd>& q_of) {
+[[noreturn]] void bad(const std::string& path, const std::string& expected, const json& got) {
+  std::string text = got.dump();
+  if (text.size() > 40) text = text.substr(0, 40) + "...";
+  throw std::runtime_error(where(path) + ": expected " + expected + ", got " + text);
+}
+
+const json& field(const json& obj, const std::string& path, const char* key) {
+  if (!obj.is_object()) bad(path, "an object", obj);
+  const auto it = obj.find(key);
+  if (it == obj.end())
+    throw std::runtime_error(where(path) + ": expected a key \"" + key + "\", got none");
+  return *it;
+}
+
+std::uint64_t unsigned_of(const json& j, const std::string& path,
+                          std::uint64_t hi = std::numeric_limits<std::uint64_t>::max()) {
+  if (!j.is_number_unsigned() || j.get<std::uint64_t>() > hi)
+    bad(path, "an integer in 0.." + std::to_string(hi), j);
+  return j.get<std::uint64_t>();
+}
+
+long long integer_of(const json& j, const std::string& path, long long lo, long long hi) {
+  bool ok = false;
+  if (j.is_number_unsigned())
+    ok = j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) && lo <= j.get<long long>();
+  else if (j.is_number_integer())
+    ok = j.get<long long>() >= lo && j.get<long long>() <= hi;
+  if (!ok) bad(path, "an integer in " + std::to_string(lo) + ".." + std::to_string(hi), j);
+  return j.get<long long>();
+}
+
+double number_of(const json& j, const std::string& path) {
+  if (!j.is_number()) bad(path, "a number", j);
+  return j.get<double>();
+}
+
+// A non-negative value, or null for infinity (how the sketch writes an infinite condition).
+double value_of(const json& j, const std::string& path) {
+  if (j.is_null()) return INFINITY;
+  if (!j.is_number() || !(j.get<double>() >= 0)) bad(path, "a number >= 0 or null", j);
+  return j.get<double>();
+}
+
+bool bool_of(const json& j, const std::string& path) {
+  if (!j.is_boolean()) bad(path, "true or false", j);
+  return j.get<bool>();
+}
+
+void string_at(const json& obj, const std::string& path, const char* key) {
+  if (!field(obj, path, key).is_string()) bad(path + "." + key, "a string", obj.at(key));
+}
+
+const json& array_of(const json& j, const std::string& path, size_t size = 0) {
+  if (!j.is_array() || (size && j.size() != size))
+    bad(path, size ? "an array of " + std::to_string(size) : std::string("an array"), j);
+  return j;
+}
+
+Eigen::Vector3d point_of(const json& j, const std::string& path) {
+  array_of(j, path, 3);
+  Eigen::Vector3d p;
+  for (int c = 0; c < 3; ++c) p(c) = number_of(j[c], path + "[" + std::to_string(c) + "]");
+  if (!p.allFinite()) bad(path, "finite numbers", j);
+  return p;
+}
+
+// Every key sweep_json and sweep_table read, with its type, and the counts consistent.
+void check_spec(const json& spec) {
+  const std::string s = "sketch.spec";
+  for (const char* key : {"robot", "target_text", "frame", "tolerance_source"})
+    string_at(spec, s, key);
+  const json& task = array_of(field(spec, s, "task"), s + ".task");
+  for (const json& t : task)
+    if (!t.is_string()) bad(s + ".task", "an array of strings", task);
+  const json& target = field(spec, s, "target");
+  string_at(target, s + ".target", "target");
+  if (target.contains("link")) {
+    integer_of(target.at("link"), s + ".target.link", 0, 1 << 20);
+    point_of(field(target, s + ".target", "point"), s + ".target.point");
+  }
+  const json& revolute = array_of(field(spec, s, "revolute"), s + ".revolute");
+  if (revolute.empty()) bad(s + ".revolute", "one entry per joint", revolute);
+  for (size_t j = 0; j < revolute.size(); ++j)
+    bool_of(revolute[j], s + ".revolute[" + std::to_string(j) + "]");
+  integer_of(field(spec, s, "rank_max"), s + ".rank_max", 0, 6);
+  if (!(number_of(field(spec, s, "tolerance"), s + ".tolerance") >= 0))
+    bad(s + ".tolerance", "a number >= 0", spec.at("tolerance"));
+  unsigned_of(field(spec, s, "seed"), s + ".seed");
+  const long long total =
+      integer_of(field(spec, s, "configurations"), s + ".configurations", 1, 1LL << 62);
+  const json& samples = field(spec, s, "samples");
+  const json& grid = field(spec, s, "grid");
+  if (grid.is_null()) {
+    if (integer_of(samples, s + ".samples", 1, 1LL << 62) != total)
+      bad(s + ".samples", "the configurations, " + std::to_string(total), samples);
+  } else {
+    const long long k = integer_of(grid, s + ".grid", 2, 1 << 30);
+    if (!samples.is_null()) bad(s + ".samples", "null with a grid", samples);
+    long long c = 1;
+    for (size_t j = 0; j < revolute.size() && c <= total; ++j) c *= k;  // stops before overflow
+    if (c != total) bad(s + ".configurations", "grid^joints", spec.at("configurations"));
+  }
+  const json& thresholds = array_of(field(spec, s, "thresholds"), s + ".thresholds");
+  for (const json& t : thresholds)
+    if (!t.is_number() || !(t.get<double>() > 0) || !std::isfinite(t.get<double>()))
+      bad(s + ".thresholds", "positive numbers", thresholds);
+  integer_of(field(spec, s, "exact_limit"), s + ".exact_limit", 0, kMaxExactLimit);
+  bool_of(field(spec, s, "workspace"), s + ".workspace");
+  const json& voxel = field(spec, s, "voxel");
+  if (!voxel.is_null() && !(number_of(voxel, s + ".voxel") > 0))
+    bad(s + ".voxel", "a positive length or null", voxel);
+  bool_of(field(spec, s, "deg"), s + ".deg");
+}
+
+SweepExtreme read_extreme(const json& j, const std::string& path, long long begin, long long end,
+                          size_t dof, std::map<long long, Eigen::VectorXd>& q_of) {
   SweepExtreme e;
   if (j.is_null()) return e;
-  e.value = number_or_inf(j.at("value"));
-  e.index = j.at("index").get<long long>();
-  const std::vector<double> q = j.at("q").get<std::vector<double>>();
-  q_of[e.index] = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+  e.value = value_of(field(j, path, "value"), path + ".value");
+  e.index = integer_of(field(j, path, "index"), path + ".index", begin, end - 1);
+  const json& q = array_of(field(j, path, "q"), path + ".q", dof);
+  Eigen::VectorXd v(static_cast<Eigen::Index>(dof));
+  for (size_t i = 0; i < dof; ++i) v(static_cast<Eigen::Index>(i)) = number_of(q[i], path + ".q");
+  if (!v.allFinite()) bad(path + ".q", "finite numbers", q);
+  const auto [it, inserted] = q_of.emplace(e.index, v);
+  if (!inserted && it->second != v)
+    throw std::runtime_error(where(path + ".q") + ": sample " + std::to_string(e.index) +
+                             " has another q elsewhere in the shard");
   return e;
 }
 }  // namespace
@@ -163,6 +304,8 @@ std::string sweep_json(const SweepReport& r, int p) {
   for (size_t t = 0; t < thresholds.size(); ++t)
     w.key(key_text(thresholds[t])).value(fraction(s.above[t], s.count));
   w.end_object();
+  if (const std::string note = condition_note(spec); !note.empty())
+    w.key("condition_note").value(note);
   w.key("quantile_method").value(s.exact_mode ? "exact" : kSketchMethod);
   w.key("quantiles").begin_object();
   for (int m = 0; m < kSweepMeasures; ++m) {
@@ -184,6 +327,7 @@ std::string sweep_json(const SweepReport& r, int p) {
     else
       w.key("min").null().key("max").null();
     w.key("voxel").value(s.voxel).key("voxels").value(static_cast<unsigned long>(s.voxels.size()));
+    w.key("voxels_note").value(kVoxelsNote);
     w.end_object();
   }
   if (r.shard) {
@@ -214,8 +358,10 @@ std::string sweep_table(const SweepReport& r, int p) {
            " points per joint (ends included), " + std::to_string(total) + " configurations\n";
   if (r.shard) {
     const auto [b, e] = shard_range(total, *r.shard);
-    out += "shard " + r.shard->text() + ": configurations " + std::to_string(b) + " to " +
-           std::to_string(e - 1) + " (JSON output carries what merge needs)\n";
+    out += "shard " + r.shard->text() + ": " +
+           (e > b ? "configurations " + std::to_string(b) + " to " + std::to_string(e - 1)
+                  : "no configurations (more shards than configurations)") +
+           " (JSON output carries what merge needs)\n";
   }
   std::string task;
   for (const auto& t : spec.at("task")) task += (task.empty() ? "" : ",") + t.get<std::string>();
@@ -232,6 +378,7 @@ std::string sweep_table(const SweepReport& r, int p) {
   for (size_t t = 0; t < thresholds.size(); ++t)
     out += "condition > " + key_text(thresholds[t]) +
            " (or infinite): " + std::to_string(s.above[t]) + " (" + percent(s.above[t]) + ")\n";
+  if (const std::string note = condition_note(spec); !note.empty()) out += "note: " + note + "\n";
   out += std::string("quantiles (") +
          (s.exact_mode ? "exact, numpy's linear method" : kSketchMethod) +
          "; condition inf where rank < min(m,n)):\n";
@@ -262,8 +409,9 @@ std::string sweep_table(const SweepReport& r, int p) {
       "  (sigma_min as the task rows: length per rad for linear rows, 1 for angular ones; "
       "manipulability their product; condition, inverse_condition: 1)\n";
   const bool deg = spec.at("deg").get<bool>();
-  out += std::string("where the extremes are (q in ") + (deg ? "deg" : "rad") +
-         " for revolute joints, length units for prismatic ones; first sample on ties):\n";
+  if (s.count > 0)
+    out += std::string("where the extremes are (q in ") + (deg ? "deg" : "rad") +
+           " for revolute joints, length units for prismatic ones; first sample on ties):\n";
   for (int m = 1; m < kSweepMeasures; ++m) {
     const MeasureSummary& ms = s.measures[m];
     if (ms.min.index < 0) continue;
@@ -276,7 +424,8 @@ std::string sweep_table(const SweepReport& r, int p) {
     out += "workspace of the " + spec.at("target_text").get<std::string>() +
            " (world frame): min " + format_vector(s.lo, p) + " max " + format_vector(s.hi, p) +
            "\n  " + std::to_string(s.voxels.size()) + " occupied voxels of edge " + num(s.voxel) +
-           (spec.at("voxel").is_null() ? " (default: reach / 100)" : " (--voxel)") + "\n";
+           (spec.at("voxel").is_null() ? " (default: reach / 100)" : " (--voxel)") + "\n  (" +
+           kVoxelsNote + ")\n";
   }
   return out;
 }
@@ -288,49 +437,123 @@ SweepReport report_from_document(const json& doc) {
         "--format=json) can be merged");
   try {
     const json& k = doc.at("sketch");
-    if (k.at("version").get<int>() != 1)
+    if (unsigned_of(field(k, "sketch", "version"), "sketch.version") != 1)
       throw std::runtime_error("sketch version " + k.at("version").dump() + ", expected 1");
     SweepReport r;
-    r.spec = k.at("spec");
-    r.shard = parse_shard(doc.at("shard").get<std::string>());
+    r.spec = field(k, "sketch", "spec");
+    check_spec(r.spec);
+    const json& shard = field(doc, "document", "shard");
+    if (!shard.is_string()) bad("shard", "K/N", shard);
+    try {
+      r.shard = parse_shard(shard.get<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("\"shard\": ") + e.what());
+    }
+    const long long total = r.spec.at("configurations").get<long long>();
+    const auto [begin, end] = shard_range(total, *r.shard);
+    const size_t dof = r.spec.at("revolute").size();
+    const size_t thresholds = r.spec.at("thresholds").size();
     SweepSummary& s = r.summary;
-    s.exact_mode = k.at("exact_mode").get<bool>();
-    s.count = k.at("count").get<std::uint64_t>();
-    s.singular = k.at("singular").get<std::uint64_t>();
-    s.above = k.at("above").get<std::vector<std::uint64_t>>();
+    s.exact_mode = bool_of(field(k, "sketch", "exact_mode"), "sketch.exact_mode");
+    if (s.exact_mode != (total <= r.spec.at("exact_limit").get<long long>()))
+      bad("sketch.exact_mode",
+          std::string(s.exact_mode ? "false" : "true") + " for " + std::to_string(total) +
+              " configurations and that exact_limit",
+          k.at("exact_mode"));
+    s.count = unsigned_of(field(k, "sketch", "count"), "sketch.count");
+    if (s.count != static_cast<std::uint64_t>(end - begin))
+      bad("sketch.count",
+          std::to_string(end - begin) + " (shard " + r.shard->text() + " of " +
+              std::to_string(total) + " configurations)",
+          k.at("count"));
+    s.singular = unsigned_of(field(k, "sketch", "singular"), "sketch.singular", s.count);
+    const json& above = array_of(field(k, "sketch", "above"), "sketch.above");
+    if (above.size() != thresholds)
+      bad("sketch.above", "one count per threshold (" + std::to_string(thresholds) + ")", above);
+    for (const json& a : above) s.above.push_back(unsigned_of(a, "sketch.above", s.count));
+    const json& measures = field(k, "sketch", "measures");
+    const bool has_sigma_min = r.spec.at("rank_max").get<int>() > 0;
     for (int m = 0; m < kSweepMeasures; ++m) {
-      const json& j = k.at("measures").at(sweep_measure_name(m));
+      const std::string path = std::string("sketch.measures.") + sweep_measure_name(m);
+      const json& j = field(measures, "sketch.measures", sweep_measure_name(m));
       MeasureSummary& ms = s.measures[m];
       ms.sketch = LogHistogram(m == static_cast<int>(SweepMeasure::Rank));
-      ms.count = j.at("count").get<std::uint64_t>();
-      for (const json& v : j.at("exact")) ms.exact.push_back(number_or_inf(v));
-      const json& bins = j.at("bins");
-      if (bins.size() % 2) throw std::runtime_error("odd \"bins\" list");
-      for (size_t i = 0; i < bins.size(); i += 2)
-        ms.sketch.set(bins[i].get<int>(), bins[i + 1].get<std::uint64_t>());
-      ms.min = read_extreme(j.at("min"), r.q_of);
-      ms.max = read_extreme(j.at("max"), r.q_of);
+      const std::uint64_t want =
+          m == static_cast<int>(SweepMeasure::SigmaMin) && !has_sigma_min ? 0 : s.count;
+      ms.count = unsigned_of(field(j, path, "count"), path + ".count");
+      if (ms.count != want) bad(path + ".count", std::to_string(want), j.at("count"));
+      const json& exact = array_of(field(j, path, "exact"), path + ".exact");
+      const json& bins = array_of(field(j, path, "bins"), path + ".bins");
+      if (exact.size() != (s.exact_mode ? ms.count : 0))
+        bad(path + ".exact", std::to_string(s.exact_mode ? ms.count : 0) + " values", exact);
+      for (const json& v : exact) ms.exact.push_back(value_of(v, path + ".exact"));
+      if (bins.size() % 2) bad(path + ".bins", "pairs of bin key and count", bins);
+      std::uint64_t binned = 0;
+      long long previous = std::numeric_limits<long long>::min();
+      for (size_t i = 0; i < bins.size(); i += 2) {
+        const long long key = integer_of(bins[i], path + ".bins", INT32_MIN, INT32_MAX);
+        if (key <= previous) bad(path + ".bins", "increasing bin keys", bins[i]);
+        previous = key;
+        const std::uint64_t c = unsigned_of(bins[i + 1], path + ".bins", s.count);
+        if (c == 0) bad(path + ".bins", "positive bin counts", bins[i + 1]);
+        binned += c;  // at most count per bin and 2^32 bins: cannot wrap
+        ms.sketch.set(static_cast<int>(key), c);
+      }
+      if (binned != (s.exact_mode ? 0 : ms.count))
+        throw std::runtime_error(where(path + ".bins") + ": expected counts summing to " +
+                                 std::to_string(s.exact_mode ? 0 : ms.count) + ", got " +
+                                 std::to_string(binned));
+      ms.min = read_extreme(field(j, path, "min"), path + ".min", begin, end, dof, r.q_of);
+      ms.max = read_extreme(field(j, path, "max"), path + ".max", begin, end, dof, r.q_of);
+      if ((ms.min.index < 0) != (ms.count == 0) || (ms.max.index < 0) != (ms.count == 0))
+        bad(path + ".min", ms.count ? "the extremes of the values" : "null (no values)",
+            j.at("min"));
+      if (ms.count && !(ms.min.value <= ms.max.value))
+        bad(path + ".max", "at least min", j.at("max"));
     }
-    if (k.contains("workspace")) {
+    const bool workspace = r.spec.at("workspace").get<bool>();
+    if (k.contains("workspace") != workspace)
+      throw std::runtime_error(
+          std::string("\"sketch.workspace\": expected ") +
+          (workspace ? "it (the spec has workspace true)" : "none (the spec has workspace false)") +
+          ", got " + (workspace ? "none" : "one"));
+    if (workspace) {
+      const std::string path = "sketch.workspace";
       const json& ws = k.at("workspace");
       s.workspace = true;
-      s.voxel = ws.at("voxel").get<double>();
-      const std::vector<double> o = ws.at("origin").get<std::vector<double>>();
-      s.origin = Eigen::Vector3d(o.at(0), o.at(1), o.at(2));
-      if (!ws.at("min").is_null()) {
-        const std::vector<double> lo = ws.at("min").get<std::vector<double>>();
-        const std::vector<double> hi = ws.at("max").get<std::vector<double>>();
-        s.lo = Eigen::Vector3d(lo.at(0), lo.at(1), lo.at(2));
-        s.hi = Eigen::Vector3d(hi.at(0), hi.at(1), hi.at(2));
+      s.voxel = number_of(field(ws, path, "voxel"), path + ".voxel");
+      const json& spec_voxel = r.spec.at("voxel");
+      if (!(s.voxel > 0) || !std::isfinite(s.voxel) ||
+          (!spec_voxel.is_null() && s.voxel != spec_voxel.get<double>()))
+        bad(path + ".voxel", "the spec's positive voxel edge", ws.at("voxel"));
+      s.origin = point_of(field(ws, path, "origin"), path + ".origin");
+      const json& lo = field(ws, path, "min");
+      const json& hi = field(ws, path, "max");
+      if (s.count == 0) {
+        if (!lo.is_null() || !hi.is_null()) bad(path + ".min", "null (no samples)", lo);
+      } else {
+        s.lo = point_of(lo, path + ".min");
+        s.hi = point_of(hi, path + ".max");
+        if (!(s.lo.array() <= s.hi.array()).all()) bad(path + ".max", "at least min", hi);
       }
+      const json& deltas = array_of(field(ws, path, "voxel_deltas"), path + ".voxel_deltas");
+      if (deltas.size() > s.count || (s.count > 0 && deltas.empty()))
+        bad(path + ".voxel_deltas",
+            "1 to " + std::to_string(s.count) + " voxels (one per sample at most)", deltas);
       std::uint64_t key = 0;
-      for (const json& d : ws.at("voxel_deltas")) s.voxels.insert(key += d.get<std::uint64_t>());
+      for (size_t i = 0; i < deltas.size(); ++i) {
+        const std::uint64_t d = unsigned_of(deltas[i], path + ".voxel_deltas", (1ULL << 63) - key);
+        if (i > 0 && d == 0) bad(path + ".voxel_deltas", "increasing voxel keys", deltas[i]);
+        s.voxels.insert(key += d);
+      }
     }
     return r;
   } catch (const json::exception& e) {
+    // Only from a check above missing a case; nlohmann's text starts with its own tag.
+    const std::string what = e.what();
+    throw std::runtime_error("a malformed \"sketch\": " + what.substr(what.find(']') + 1));
+  } catch (const std::out_of_range& e) {
     throw std::runtime_error(std::string("a malformed \"sketch\": ") + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("\"shard\": ") + e.what());
   }
 }
 
