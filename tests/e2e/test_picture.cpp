@@ -106,10 +106,12 @@ json document(const json& x, const json& y, const json& values,
 struct Png {
   int width = 0, height = 0;
   std::vector<std::vector<std::string>> cells;  // [row from the top][column from the left]
+  std::vector<std::vector<bool>> white;         // a white pixel near the centre (white_radius)
 };
 
-// Draws `doc` as a PNG and reads it back with Python: size and the colours at the cell centres.
-Png draw_png(const json& doc, const std::vector<std::string>& extra = {}) {
+// Draws `doc` as a PNG and reads it back with Python: size and the colours at the cell centres
+// (and, with white_radius > 0, whether a white pixel lies within that many pixels of each).
+Png draw_png(const json& doc, const std::vector<std::string>& extra = {}, int white_radius = 0) {
   const std::string dir = fresh_dir();
   const std::string out = dir + "/map.png";
   std::vector<std::string> args{"--output=" + out, "--format=png"};
@@ -120,7 +122,8 @@ Png draw_png(const json& doc, const std::vector<std::string>& extra = {}) {
   const std::string cmd = std::string(MORO_PYTHON3) + " " +
                           quoted(std::string(MORO_SOURCE_DIR) + "/tests/python/png_cells.py") +
                           " " + quoted(out) + " " + std::to_string(doc["x"].size()) + " " +
-                          std::to_string(doc["y"].size());
+                          std::to_string(doc["y"].size()) +
+                          (white_radius > 0 ? " " + std::to_string(white_radius) : "");
   FILE* p = popen(cmd.c_str(), "r");
   std::string text;
   char buf[4096];
@@ -131,7 +134,9 @@ Png draw_png(const json& doc, const std::vector<std::string>& extra = {}) {
   rmdir(dir.c_str());
   const json j = json::parse(text, nullptr, false);
   if (j.is_discarded()) return {};
-  return {j["width"], j["height"], j["cells"].get<std::vector<std::vector<std::string>>>()};
+  Png png{j["width"], j["height"], j["cells"].get<std::vector<std::vector<std::string>>>(), {}};
+  if (j.contains("white")) png.white = j["white"].get<std::vector<std::vector<bool>>>();
+  return png;
 }
 
 // Each channel of colour `got` within 2 of `want` (both "#rrggbb").
@@ -255,7 +260,18 @@ TEST(Picture, SingularSegmentsAreWhiteLinesOnTop) {
   json doc = document(kAxis3, kAxis3, kValues3);
   EXPECT_EQ(white_strokes(doc), 0u);
   doc["singular_segments"] = {{0.5, 0, 0.5, 2}, {0, 1.5, 2, 1.5}};
-  EXPECT_GE(white_strokes(doc), 1u);  // the set (and its legend sample)
+  EXPECT_GE(white_strokes(doc), 2u);  // the legend's sample and the segments' path
+  // In the PNG: a segment along y = 2 (the top row's centres) from x = 0 to 0.6 is white on top
+  // of the heat map at the top left cell's centre, and nowhere near the other centres. (It
+  // crosses neither the middle row nor the middle column, where png_cells.py finds the plot.)
+  doc["singular_segments"] = {{0, 2, 0.6, 2}};
+  const Png png = draw_png(doc, {}, 3);
+  ASSERT_EQ(png.white.size(), 3u);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(png.white[r][c], r == 0 && c == 0) << "row " << r << ", column " << c;
+  doc["singular_segments"] = json::array();
+  EXPECT_FALSE(draw_png(doc, {}, 3).white[0][0]) << "white without a segment";
 }
 
 // One line "moro-cli-map: error: ..." containing `mention`, exit `code`, and an empty directory.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -32,21 +33,36 @@ std::string output_of(const std::vector<std::string>& args, const std::string& i
   return r.out;
 }
 
-TEST(SweepCli, SummaryMatchesNumpy) {
-  const std::string exact =
-      output_of({"sweep", kPuma, "--samples=100000", "--seed=11", "--format=json"});
-  const std::string sketch = output_of(
-      {"sweep", kPuma, "--samples=100000", "--seed=11", "--exact-limit=0", "--format=json"});
+// What check_sweep_numpy.py finds wrong with the exact and sketch summaries of `args` (the rank
+// threshold given as --tol, so the oracle need not read it from the output).
+std::string numpy_problems(const std::string& robot, std::vector<std::string> args,
+                           const std::string& tol) {
+  args.insert(args.begin(), {"sweep", robot, "--tol=" + tol, "--format=json"});
+  const std::string exact = output_of(args);
+  args.push_back("--exact-limit=0");
+  const std::string sketch = output_of(args);
   const std::string cmd = std::string(MORO_PYTHON3) + " " + MORO_SOURCE_DIR +
-                          "/tests/python/check_sweep_numpy.py " + kPuma + " " +
+                          "/tests/python/check_sweep_numpy.py " + robot + " " +
                           moro::test::temp_file(exact, ".json") + " " +
-                          moro::test::temp_file(sketch, ".json") + " 2>&1";
+                          moro::test::temp_file(sketch, ".json") + " " + tol + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_TRUE(p);
+  if (!p) return "cannot run " + cmd;
   std::string text;
   char buf[4096];
   for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
-  EXPECT_EQ(pclose(p), 0) << cmd << "\n" << text;
+  return pclose(p) == 0 ? "" : cmd + "\n" + text;
+}
+
+TEST(SweepCli, SummaryMatchesNumpy) {
+  EXPECT_EQ(numpy_problems(kPuma, {"--samples=100000", "--seed=11"}, "1e-8"), "");
+}
+
+TEST(SweepCli, SingularAndInfiniteConditionGridMatchesNumpy) {
+  // The anthropomorphic arm's position Jacobian on a 5^3 grid over [-pi, pi]^3: q3 = -pi, 0, pi
+  // (3 of 5 values) stretch or fold the elbow, rank 2 < 3, condition infinite (null).
+  EXPECT_EQ(numpy_problems(moro::test::robot("anthropomorphic_3r.yaml"),
+                           {"--grid=5", "--task=position"}, "1e-9"),
+            "");
 }
 
 TEST(SweepCli, Planar2RGridCountsTheSingularRowsExactly) {
@@ -150,6 +166,159 @@ TEST(SweepCli, MergeRefusesShardsThatDoNotBelongTogether) {
   EXPECT_EQ(error_problems(run_cli({"merge", "/nonexistent.json"}), 5, {"/nonexistent.json"}), "");
   EXPECT_EQ(output_of({"merge"}, s2 + s3 + s1),
             output_of({"sweep", k2R, "--samples=50", "--task=vx,vy", "--format=json"}));
+}
+
+TEST(SweepCli, MergeRefusesDamagedShardsNamingTheKey) {
+  // Each damage of shard 1/2 that the shard's own spec contradicts: exit 4, stdin:1, the key, one
+  // line without the JSON library's text; the undamaged pair merges.
+  const auto shard = [](const std::string& k, const std::string& limit) {
+    return json::parse(output_of({"sweep", k2R, "--samples=40", "--task=vx,vy", "--workspace",
+                                  limit, "--format=json", "--shard=" + k}));
+  };
+  for (const std::string limit : {"--exact-limit=100", "--exact-limit=0"}) {
+    const json s1 = shard("1/2", limit);
+    const std::string s2 = shard("2/2", limit).dump() + "\n";
+    EXPECT_EQ(run_cli({"merge"}, s1.dump() + "\n" + s2).exit_code, 0);
+    const bool exact = limit == "--exact-limit=100";
+    using Edit = std::function<void(json&)>;
+    const std::vector<std::pair<std::string, Edit>> damages = {
+        {"sketch.count", [](json& k) { k["count"] = -1; }},
+        {"sketch.count", [](json& k) { k["count"] = 1e30; }},
+        {"sketch.count", [](json& k) { k["count"] = 21; }},
+        {"sketch.singular", [](json& k) { k["singular"] = 21; }},
+        {"sketch.above", [](json& k) { k["above"].erase(0); }},
+        {"sketch.above", [](json& k) { k["above"][1] = 2.5; }},
+        {"sketch.exact_mode", [](json& k) { k["exact_mode"] = !k["exact_mode"].get<bool>(); }},
+        {"sketch.workspace", [](json& k) { k.erase("workspace"); }},
+        {"sketch.workspace.origin", [](json& k) { k["workspace"]["origin"] = {1}; }},
+        {"voxel_deltas", [](json& k) { k["workspace"]["voxel_deltas"] = {-3}; }},
+        {"condition.min.q", [](json& k) { k["measures"]["condition"]["min"]["q"].erase(0); }},
+        {"rank.min.index", [](json& k) { k["measures"]["rank"]["min"]["index"] = -5; }},
+        {"rank.min.index",
+         [](json& k) { k["measures"]["rank"]["min"]["index"] = (1ULL << 63) + 5; }},
+        {"rank.min.index", [](json& k) { k["measures"]["rank"]["min"]["index"] = 1e300; }},
+        {"rank.max.index", [](json& k) { k["measures"]["rank"]["max"]["index"] = 20; }},
+        {"sigma_min.count", [](json& k) { k["measures"]["sigma_min"]["count"] = 0; }},
+        {"spec", [](json& k) { k["spec"].erase("robot"); }},
+        {"spec.deg", [](json& k) { k["spec"]["deg"] = "yes"; }},
+        {"spec.task", [](json& k) { k["spec"]["task"] = 5; }},
+        {"spec.grid", [](json& k) { k["spec"]["grid"] = "x"; }},
+        {"spec.thresholds", [](json& k) { k["spec"]["thresholds"] = "17"; }},
+        {"min.q", [](json& k) { k["spec"]["revolute"] = {true}; }},
+        {exact ? "manipulability.exact" : "manipulability.bins",
+         [exact](json& k) {
+           json& m = k["measures"]["manipulability"];
+           if (exact)
+             m["exact"].erase(0);
+           else
+             m["bins"][1] = m["bins"][1].get<long long>() + 1;
+         }},
+        {"condition.bins",
+         [exact](json& k) {
+           k["measures"]["condition"]["bins"] = exact ? json{7, 1} : json{7, -2};
+         }},
+    };
+    for (const auto& [mention, edit] : damages) {
+      json bad = s1;
+      edit(bad["sketch"]);
+      const auto r = run_cli({"merge"}, bad.dump() + "\n" + s2);
+      EXPECT_EQ(error_problems(r, 4, {"stdin:1", mention}), "") << mention << " " << limit;
+      EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+    }
+  }
+}
+
+TEST(SweepCli, MergeTellsNonShardsFromShardsOfAnotherKind) {
+  EXPECT_EQ(error_problems(run_cli({"merge"}, "{}\n"), 4, {"stdin:1", "sweep or map"}), "");
+  const std::string sweep =
+      output_of({"sweep", k2R, "--samples=10", "--task=vx,vy", "--format=json", "--shard=1/2"});
+  const std::string map = output_of(
+      {"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=3", "--measure=rank", "--shard=2/2"});
+  EXPECT_EQ(error_problems(run_cli({"merge"}, sweep + map), 2, {"stdin:2", "map"}), "");
+  // A line that is not JSON: the reason and the byte.
+  EXPECT_EQ(error_problems(run_cli({"merge"}, "{\"count\": 1e400}\n"), 4, {"stdin:1", "1e400"}),
+            "");
+  EXPECT_EQ(error_problems(run_cli({"merge"}, "{\"count\": tru}\n"), 4, {"stdin:1", "byte"}), "");
+  // '-' with a terminal on stdin is refused like no FILE at all, instead of waiting.
+  const std::string f = moro::test::temp_file(sweep, ".json");
+  EXPECT_EQ(error_problems(moro::test::run_cli_tty({"merge", f, "-"}), 2, {"stdin"}), "");
+  EXPECT_EQ(error_problems(moro::test::run_cli_tty({"merge"}), 2, {"stdin"}), "");
+}
+
+TEST(SweepCli, MergeWritesMapsToJsonInAnyCase) {
+  std::string parts;
+  for (const char* k : {"1/2", "2/2"})
+    parts += output_of({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=3", "--measure=rank",
+                        std::string("--shard=") + k});
+  const std::string path = moro::test::temp_file("", ".JSON");
+  EXPECT_EQ(output_of({"merge", "--output=" + path}, parts), "");
+  std::ifstream in(path);
+  const json m = json::parse(in);
+  EXPECT_EQ(m.at("values").size(), 3u);
+}
+
+TEST(SweepCli, RepeatedThresholdsAndTheExactLimitAreRefused) {
+  EXPECT_EQ(error_problems(run_cli({"sweep", k2R, "--samples=5", "--thresholds=17,30,1.7e1"}), 2,
+                           {"--thresholds", "position 3", "position 1"}),
+            "");
+  EXPECT_EQ(error_problems(run_cli({"sweep", k2R, "--samples=5", "--exact-limit=1000001"}), 2,
+                           {"--exact-limit"}),
+            "");
+  EXPECT_EQ(
+      error_problems(run_cli({"sweep", k2R, "--samples=5", "--color=always"}), 2, {"--color"}), "");
+  const std::string help = output_of({"sweep", "--help"});
+  EXPECT_EQ(help.find("--color"), std::string::npos);
+  EXPECT_NE(help.find("q of min and max"), std::string::npos);
+}
+
+TEST(SweepCli, CartesianArmQuantilesAndWorkspaceHaveClosedForms) {
+  // cartesian_ppp: position = (q3, q2, q1), each in [0, 1], so the position Jacobian is a signed
+  // permutation: every singular value 1, condition 1 everywhere, the box [0, 1]^3.
+  const std::string ppp = moro::test::robot("cartesian_ppp.yaml");
+  const json sk = json::parse(output_of(
+      {"sweep", ppp, "--samples=1000", "--exact-limit=0", "--task=position", "-f", "json"}));
+  for (const char* m : {"condition", "sigma_min", "inverse_condition", "manipulability"})
+    for (const auto& [level, v] : sk.at("quantiles").at(m).items())
+      EXPECT_NEAR(v.get<double>(), 1.0, 1e-12) << m << " " << level;
+  // A grid of 11 points per joint at the voxel edge 0.1: every point is a voxel centre, 11^3.
+  const json g = json::parse(output_of(
+      {"sweep", ppp, "--grid=11", "--workspace", "--voxel=0.1", "--task=position", "-f", "json"}));
+  EXPECT_EQ(g.at("workspace").at("voxels"), 1331);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(g.at("workspace").at("min")[c].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(g.at("workspace").at("max")[c].get<double>(), 1.0, 1e-12);
+  }
+  // Random samples, voxel 0.5: centres 0, 0.5, 1 per axis, all 27 hit (each has probability at
+  // least 1/64 per sample), the box inside [0, 1]^3 and within 0.02 of it.
+  const json r = json::parse(output_of({"sweep", ppp, "--samples=2000", "--workspace",
+                                        "--voxel=0.5", "--task=position", "-f", "json"}));
+  EXPECT_EQ(r.at("workspace").at("voxels"), 27);
+  for (int c = 0; c < 3; ++c) {
+    const double lo = r.at("workspace").at("min")[c], hi = r.at("workspace").at("max")[c];
+    EXPECT_TRUE(lo >= 0 && lo < 0.02 && hi <= 1 && hi > 0.98) << lo << " " << hi;
+  }
+}
+
+TEST(SweepCli, InfiniteConditionEverywhereIsNotedAndIsNotSingular) {
+  // planar_3r moves in the plane: vz never, so rank_max 2 < min(3, 3) and condition is infinite
+  // at every configuration, while none is singular.
+  const std::string p3r = moro::test::robot("planar_3r.yaml");
+  const json j =
+      json::parse(output_of({"sweep", p3r, "--samples=50", "--task=vx,vy,vz", "--format=json"}));
+  EXPECT_EQ(j.at("singular_fraction"), 0.0);
+  EXPECT_EQ(j.at("condition_above").at("17"), 1.0);
+  EXPECT_NE(j.value("condition_note", "").find("rank_max 2 < min(m, n) = 3"), std::string::npos);
+  EXPECT_NE(output_of({"sweep", p3r, "--samples=50", "--task=vx,vy,vz"}).find("note: condition"),
+            std::string::npos);
+  EXPECT_FALSE(json::parse(output_of({"sweep", p3r, "--samples=50", "--task=vx,vy", "-f", "json"}))
+                   .contains("condition_note"));
+}
+
+TEST(SweepCli, AnEmptyShardTableSaysSo) {
+  const std::string t = output_of({"sweep", k2R, "--samples=3", "--task=vx,vy", "--shard=2/8"});
+  EXPECT_NE(t.find("shard 2/8: no configurations"), std::string::npos) << t;
+  EXPECT_EQ(t.find("to -1"), std::string::npos) << t;
+  EXPECT_EQ(t.find("where the extremes are"), std::string::npos) << t;
 }
 
 }  // namespace

@@ -1,12 +1,14 @@
 """Independent oracle of `moro-cli sweep` (tests/e2e/test_sweep_cli.cpp runs it).
 
-Regenerates the samples from the formula in docs/cli.md (SplitMix64), computes the geometric
-Jacobian of the robot's classic DH table in world axes at the tool origin (joint i about
-z_{i-1}) with numpy, its singular values with np.linalg.svd, and compares them with the
-summaries moro-cli printed: exact quantiles (np.quantile, 'linear'), the sketch's quantiles
-(within half a percent in rank), singular fraction, condition_above and the extremes.
+Regenerates the samples (or the --grid) from the formulas in docs/cli.md (SplitMix64), computes
+the geometric Jacobian of the robot's classic DH table in world axes at the tool origin (joint i
+about z_{i-1}) with numpy, keeps the task's rows, takes its singular values with np.linalg.svd,
+and compares them with the summaries moro-cli printed: exact quantiles (numpy's 'linear'
+method), the sketch's quantiles (within half a percent in rank), singular fraction,
+condition_above, rank_max and the extremes. Infinite values (printed as null) are compared as
+infinities. The rank threshold is the --tol the test gave moro-cli, not one read from its output.
 
-usage: check_sweep_numpy.py ROBOT.yaml EXACT.json SKETCH.json
+usage: check_sweep_numpy.py ROBOT.yaml EXACT.json SKETCH.json TOL
 Prints one line per problem and exits 1 if there is any.
 """
 import json
@@ -26,6 +28,18 @@ def splitmix64_at(seed, positions):
         return z ^ (z >> np.uint64(31))
 
 
+def angle(v, unit):
+    """A DH angle: a number in the file's unit, or an expression such as pi/2 (rad)."""
+    if isinstance(v, str):
+        return float(eval(v, {"__builtins__": {}}, {"pi": np.pi}))
+    return v * unit
+
+
+ROWS = {"vx": 0, "vy": 1, "vz": 2, "wx": 3, "wy": 4, "wz": 5}
+TASKS = {"full": ["vx", "vy", "vz", "wx", "wy", "wz"], "position": ["vx", "vy", "vz"],
+         "orientation": ["wx", "wy", "wz"]}
+
+
 def read_robot(path):
     doc = yaml.safe_load(open(path))
     assert "base" not in doc and "tool" not in doc, "this oracle handles robots without base/tool"
@@ -34,9 +48,9 @@ def read_robot(path):
     for j in doc["joints"]:
         assert j.get("type", "revolute") in ("revolute", "r"), "revolute joints only"
         lim = j.get("limits")
-        lo, hi = (lim[0] * unit, lim[1] * unit) if lim else (-np.pi, np.pi)
-        rows.append((j.get("a", 0.0), j.get("alpha", 0.0) * unit, j.get("d", 0.0),
-                     j.get("theta", 0.0) * unit, lo, hi))
+        lo, hi = (angle(lim[0], unit), angle(lim[1], unit)) if lim else (-np.pi, np.pi)
+        rows.append((j.get("a", 0.0), angle(j.get("alpha", 0.0), unit), j.get("d", 0.0),
+                     angle(j.get("theta", 0.0), unit), lo, hi))
     return np.array(rows, dtype=float)
 
 
@@ -46,6 +60,34 @@ def samples(dh, seed, count):
     u = (splitmix64_at(seed, pos) >> np.uint64(11)).astype(np.float64) * 2.0**-53
     u = u.reshape(count, n)
     return dh[:, 4] + (dh[:, 5] - dh[:, 4]) * u
+
+
+def grid(dh, k):
+    """The K^n grid points, joint 1 fastest, the last point hi itself."""
+    n = len(dh)
+    i = np.arange(k**n)
+    q = np.zeros((k**n, n))
+    for j in range(n):
+        d = (i // k**j) % k
+        lo, hi = dh[j, 4], dh[j, 5]
+        q[:, j] = np.where(d == k - 1, hi, lo + (hi - lo) * d / (k - 1))
+    return q
+
+
+def linear_quantile(v, p):
+    """numpy's 'linear' quantile of sorted v, with infinities: inf if either neighbour is."""
+    h = (len(v) - 1) * p
+    j = int(np.floor(h))
+    t = h - j
+    if j + 1 >= len(v) or t == 0:
+        return float(v[j])
+    if np.isinf(v[j]) or np.isinf(v[j + 1]):
+        return np.inf
+    return float(np.quantile(v, p))
+
+
+def value(x):
+    return np.inf if x is None else x
 
 
 def jacobians(dh, q):
@@ -75,6 +117,7 @@ def jacobians(dh, q):
 
 def measures(s, tol, rank_max):
     """rank, sigma_min, inverse_condition, condition, manipulability from singular values."""
+    s = np.atleast_2d(s)
     k = s.shape[1]
     rank = (s > tol).sum(axis=1).astype(float)
     full = rank == k
@@ -87,20 +130,26 @@ def measures(s, tol, rank_max):
 
 
 def main():
-    robot, exact_path, sketch_path = sys.argv[1:4]
+    robot, exact_path, sketch_path, tol = sys.argv[1:5]
+    tol = float(tol)
     dh = read_robot(robot)
     problems = []
     ex = json.load(open(exact_path))
     sk = json.load(open(sketch_path))
-    assert ex["task"] == ["vx", "vy", "vz", "wx", "wy", "wz"] and ex["target"] == "tool"
+    assert ex["target"] == "tool" and ex["frame"] == "world"
+    rows = [ROWS[t] for r in ex["task"] for t in TASKS.get(r, [r])]
     count, seed = ex["count"], ex["seed"]
-    q = samples(dh, seed, count)
-    s = np.linalg.svd(jacobians(dh, q), compute_uv=False)
-    m = measures(s, ex["tolerance"], ex["rank_max"])
-    singular = float(np.mean(m["rank"] < ex["rank_max"]))
+    q = grid(dh, ex["grid"]) if "grid" in ex else samples(dh, seed, count)
+    s = np.linalg.svd(jacobians(dh, q)[:, rows, :], compute_uv=False)
+    rank_max = int((s > tol).sum(axis=1).max())
+    m = measures(s, tol, rank_max)
+    singular = float(np.mean(m["rank"] < rank_max))
     for doc, name in ((ex, "exact"), (sk, "sketch")):
-        if doc["count"] != count:
-            problems.append(f"{name}: count {doc['count']}, expected {count}")
+        if doc["count"] != len(q):
+            problems.append(f"{name}: count {doc['count']}, expected {len(q)}")
+        if doc["rank_max"] != rank_max or doc["tolerance"] != tol:
+            problems.append(f"{name}: rank_max {doc['rank_max']} tolerance {doc['tolerance']} "
+                            f"vs {rank_max} {tol}")
         if doc["singular_fraction"] != singular:
             problems.append(f"{name}: singular_fraction {doc['singular_fraction']} vs {singular}")
         for t, f in doc["condition_above"].items():
@@ -110,31 +159,35 @@ def main():
         for meas, levels in doc["quantiles"].items():
             v = np.sort(m[meas])
             for level, got in levels.items():
-                p = float(level)
-                want = float(np.quantile(v, p))
+                p, got = float(level), value(got)
+                want = linear_quantile(v, p)
                 if name == "exact":
                     if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
                         problems.append(f"exact {meas} q{level}: {got} vs numpy {want}")
                 else:
-                    lo = np.searchsorted(v, got * (1 - 1e-3), side="left") / len(v)
-                    hi = np.searchsorted(v, got * (1 + 1e-3), side="right") / len(v)
+                    # Values at or below the threshold are round-off (at singular points): equal.
+                    band = (0, tol) if got <= tol else (got * (1 - 1e-3), got * (1 + 1e-3))
+                    lo = np.searchsorted(v, band[0], side="left") / len(v)
+                    hi = np.searchsorted(v, band[1], side="right") / len(v)
                     if lo > p + 0.005 or hi < p - 0.005:
                         problems.append(f"sketch {meas} q{level}: {got} has rank {lo}..{hi}")
+                    if not v[0] <= got <= v[-1]:
+                        problems.append(f"sketch {meas} q{level}: {got} outside [{v[0]}, {v[-1]}]")
         for which, fn in (("min", np.min), ("max", np.max)):
             for meas, e in doc[which].items():
-                want = float(fn(m[meas]))
-                if not np.isclose(e["value"], want, rtol=1e-9, atol=1e-12):
-                    problems.append(f"{name} {which} {meas}: {e['value']} vs numpy {want}")
+                want, got = float(fn(m[meas])), value(e["value"])
+                if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
+                    problems.append(f"{name} {which} {meas}: {got} vs numpy {want}")
                 qe = np.array([e["q"]])  # the value at the q it reports
-                se = np.linalg.svd(jacobians(dh, qe), compute_uv=False)
-                at = float(measures(se, doc["tolerance"], doc["rank_max"])[meas][0])
-                if not np.isclose(at, e["value"], rtol=1e-9, atol=1e-12):
-                    problems.append(f"{name} {which} {meas}: {e['value']} but {at} at its q")
+                se = np.linalg.svd(jacobians(dh, qe)[:, rows, :], compute_uv=False)
+                at = float(measures(se, tol, rank_max)[meas][0])
+                if not np.isclose(at, got, rtol=1e-9, atol=1e-12):
+                    problems.append(f"{name} {which} {meas}: {got} but {at} at its q")
     if sk["quantile_method"] == "exact" or ex["quantile_method"] != "exact":
         problems.append("expected one exact and one sketch summary")
     for line in problems:
         print(line)
-    print(f"checked {count} samples: {len(problems)} problems")
+    print(f"checked {len(q)} configurations: {len(problems)} problems")
     return 1 if problems else 0
 
 

@@ -4,7 +4,10 @@ plot is the map's area found in the pixels (the longest run of non-white pixels 
 middle row, then through the middle column of that run) and cells[r][c] the colour at the centre
 of cell (row r from the top, column c from the left) of an NX x NY grid over that area.
 
-Usage: png_cells.py FILE.png NX NY
+With a fourth argument R it also prints "white": white[r][c] is true when a white pixel (every
+channel >= 245; viridis has none) lies within R pixels of that cell's centre.
+
+Usage: png_cells.py FILE.png NX NY [R]
 """
 
 import json
@@ -82,15 +85,24 @@ def main():
     x0, x1 = longest_run([pixel(x, height // 2) for x in range(width)])
     xm = (x0 + x1) // 2
     y0, y1 = longest_run([pixel(xm, y) for y in range(height)])
-    cells = []
+    radius = int(sys.argv[4]) if len(sys.argv) > 4 else None
+    cells, white = [], []
     for r in range(ny):
-        row = []
+        row, white_row = [], []
         for c in range(nx):
             x = int(x0 + (c + 0.5) * (x1 + 1 - x0) / nx)
             y = int(y0 + (r + 0.5) * (y1 + 1 - y0) / ny)
             row.append("#%02x%02x%02x" % pixel(x, y))
+            if radius is not None:
+                white_row.append(any(min(pixel(i, j)) >= 245
+                                     for i in range(max(0, x - radius), min(width, x + radius + 1))
+                                     for j in range(max(0, y - radius), min(height, y + radius + 1))))
         cells.append(row)
-    print(json.dumps({"width": width, "height": height, "plot": [x0, y0, x1, y1], "cells": cells}))
+        white.append(white_row)
+    out = {"width": width, "height": height, "plot": [x0, y0, x1, y1], "cells": cells}
+    if radius is not None:
+        out["white"] = white
+    print(json.dumps(out))
 
 
 main()
