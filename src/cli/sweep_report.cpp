@@ -34,7 +34,6 @@ std::string condition_note(const json& spec) {
          "rank_max)";
 }
 
-
 std::string key_text(double v) {
   std::string s;
   append_number(s, v, 0);
@@ -230,14 +229,19 @@ void check_spec(const json& spec) {
   } else {
     const long long k = integer_of(grid, s + ".grid", 2, 1 << 30);
     if (!samples.is_null()) bad(s + ".samples", "null with a grid", samples);
-    long long c = 1;
-    for (size_t j = 0; j < revolute.size() && c <= total; ++j) c *= k;  // stops before overflow
+    long long c = 1;  // grid^joints, stopping once beyond total (c <= 2^62 / k: no overflow)
+    for (size_t j = 0; j < revolute.size() && c <= total; ++j)
+      c = c > total / k ? total + 1 : c * k;
     if (c != total) bad(s + ".configurations", "grid^joints", spec.at("configurations"));
   }
   const json& thresholds = array_of(field(spec, s, "thresholds"), s + ".thresholds");
   for (const json& t : thresholds)
     if (!t.is_number() || !(t.get<double>() > 0) || !std::isfinite(t.get<double>()))
       bad(s + ".thresholds", "positive numbers", thresholds);
+  for (size_t a = 0; a < thresholds.size(); ++a)
+    for (size_t b = 0; b < a; ++b)
+      if (thresholds[a].get<double>() == thresholds[b].get<double>())
+        bad(s + ".thresholds", "no repeats", thresholds);
   integer_of(field(spec, s, "exact_limit"), s + ".exact_limit", 0, kMaxExactLimit);
   bool_of(field(spec, s, "workspace"), s + ".workspace");
   const json& voxel = field(spec, s, "voxel");
