@@ -170,7 +170,10 @@ void SweepSummary::merge(const SweepSummary& o) {
   if (workspace) {
     lo = lo.cwiseMin(o.lo);
     hi = hi.cwiseMax(o.hi);
-    voxels.insert(o.voxels.begin(), o.voxels.end());
+    for (const auto& [key, first] : o.voxels) {
+      const auto [it, inserted] = voxels.emplace(key, first);
+      if (!inserted) it->second = std::min(it->second, first);
+    }
   }
 }
 
@@ -179,9 +182,17 @@ void SweepSummary::finish() {
 }
 
 std::vector<std::uint64_t> SweepSummary::sorted_voxels() const {
-  std::vector<std::uint64_t> v(voxels.begin(), voxels.end());
+  std::vector<std::uint64_t> v;
+  v.reserve(voxels.size());
+  for (const auto& kv : voxels) v.push_back(kv.first);
   std::sort(v.begin(), v.end());
   return v;
+}
+
+std::uint64_t SweepSummary::voxels_first_hit_from(long long from) const {
+  std::uint64_t n = 0;
+  for (const auto& kv : voxels) n += kv.second >= from;
+  return n;
 }
 
 double default_voxel(const Robot& robot, const Target& target) {
@@ -270,7 +281,7 @@ SweepSummary run_sweep(const TaskAnalysis& prototype, const SweepSpec& spec, con
             throw std::invalid_argument("the voxel size is too small for this arm's reach");
           key = (key << 21) | static_cast<std::uint64_t>(v);
         }
-        s.voxels.insert(key);
+        s.voxels.emplace(key, i);  // a worker's indices increase: the first is the smallest
       }
     }
     const long long d = done.fetch_add(e - b) + (e - b);

@@ -132,11 +132,15 @@ struct SweepSummary {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // a voxel centre: the base origin
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY),
                   hi = Eigen::Vector3d::Constant(-INFINITY);
-  std::unordered_set<std::uint64_t> voxels;  // packed (ix, iy, iz), 21 bits each, offset 2^20
+  // Packed (ix, iy, iz), 21 bits each, offset 2^20 -> the first sample index that hit it (a
+  // minimum, so order-free: how many voxels were new late in the sweep tells its convergence).
+  std::unordered_map<std::uint64_t, long long> voxels;
 
   void merge(const SweepSummary& other);
-  void finish();  // sorts the exact values
-  std::vector<std::uint64_t> sorted_voxels() const;
+  void finish();                                     // sorts the exact values
+  std::vector<std::uint64_t> sorted_voxels() const;  // the keys, ascending
+  // Voxels first hit by a sample of index >= `from`.
+  std::uint64_t voxels_first_hit_from(long long from) const;
 };
 
 // The default voxel edge: reach / 100, reach = sum over joints of |a| + |d| (plus the largest

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "json_writer.hpp"
 #include "table.hpp"
@@ -22,6 +24,14 @@ constexpr const char* kSketchMethod =
 constexpr const char* kVoxelsNote =
     "voxels the samples hit: a lower bound of the reachable set's count, growing with the "
     "number of samples until every reachable voxel is hit";
+
+// For a whole random sweep: the first index of its last tenth and how many samples that is.
+std::optional<std::pair<long long, long long>> last_tenth(const SweepReport& r) {
+  if ((r.shard && !r.shard->whole()) || !r.spec.at("grid").is_null()) return std::nullopt;
+  const long long total = r.spec.at("configurations").get<long long>();
+  const long long tail = total / 10 + (total % 10 != 0);
+  return std::make_pair(total - tail, tail);
+}
 
 // Why condition is infinite at every configuration, when it is; empty otherwise.
 std::string condition_note(const json& spec) {
@@ -120,6 +130,9 @@ json sketch_json(const SweepReport& r) {
                         {"voxel", s.voxel},
                         {"origin", {s.origin(0), s.origin(1), s.origin(2)}},
                         {"voxel_deltas", delta_encode(s.sorted_voxels())}};
+    json first = json::array();
+    for (std::uint64_t key : s.sorted_voxels()) first.push_back(s.voxels.at(key));
+    out["workspace"]["voxel_first"] = first;
   }
   return out;
 }
@@ -332,6 +345,13 @@ std::string sweep_json(const SweepReport& r, int p) {
       w.key("min").null().key("max").null();
     w.key("voxel").value(s.voxel).key("voxels").value(static_cast<unsigned long>(s.voxels.size()));
     w.key("voxels_note").value(kVoxelsNote);
+    // How converged the count is: the fraction of the last tenth of the samples (the last
+    // ceil(C/10) indices) that hit a voxel no earlier sample had. Of whole random sweeps only.
+    if (const auto tail = last_tenth(r)) {
+      w.key("voxels_new_in_last_tenth")
+          .value(static_cast<double>(s.voxels_first_hit_from(tail->first)) /
+                 static_cast<double>(tail->second));
+    }
     w.end_object();
   }
   if (r.shard) {
@@ -430,6 +450,12 @@ std::string sweep_table(const SweepReport& r, int p) {
            "\n  " + std::to_string(s.voxels.size()) + " occupied voxels of edge " + num(s.voxel) +
            (spec.at("voxel").is_null() ? " (default: reach / 100)" : " (--voxel)") + "\n  (" +
            kVoxelsNote + ")\n";
+    if (const auto tail = last_tenth(r))
+      out += "  samples of the last tenth that hit a new voxel: " +
+             table_number(100.0 * fraction(s.voxels_first_hit_from(tail->first),
+                                           static_cast<std::uint64_t>(tail->second)),
+                          p > 0 ? p : 4) +
+             "% (near 0: the count has converged)\n";
   }
   return out;
 }
@@ -544,11 +570,14 @@ SweepReport report_from_document(const json& doc) {
       if (deltas.size() > s.count || (s.count > 0 && deltas.empty()))
         bad(path + ".voxel_deltas",
             "1 to " + std::to_string(s.count) + " voxels (one per sample at most)", deltas);
+      const json& first =
+          array_of(field(ws, path, "voxel_first"), path + ".voxel_first", deltas.size());
+      if (first.size() != deltas.size()) bad(path + ".voxel_first", "one index per voxel", first);
       std::uint64_t key = 0;
       for (size_t i = 0; i < deltas.size(); ++i) {
         const std::uint64_t d = unsigned_of(deltas[i], path + ".voxel_deltas", (1ULL << 63) - key);
         if (i > 0 && d == 0) bad(path + ".voxel_deltas", "increasing voxel keys", deltas[i]);
-        s.voxels.insert(key += d);
+        s.voxels.emplace(key += d, integer_of(first[i], path + ".voxel_first", begin, end - 1));
       }
     }
     return r;

@@ -191,7 +191,8 @@ TEST(SweepCli, MergeRefusesDamagedShardsNamingTheKey) {
         {"sketch.exact_mode", [](json& k) { k["exact_mode"] = !k["exact_mode"].get<bool>(); }},
         {"sketch.workspace", [](json& k) { k.erase("workspace"); }},
         {"sketch.workspace.origin", [](json& k) { k["workspace"]["origin"] = {1}; }},
-        {"voxel_deltas", [](json& k) { k["workspace"]["voxel_deltas"] = {-3}; }},
+        {"voxel_deltas", [](json& k) { k["workspace"]["voxel_deltas"][0] = -3; }},
+        {"voxel_first", [](json& k) { k["workspace"]["voxel_first"][0] = 20; }},
         {"condition.min.q", [](json& k) { k["measures"]["condition"]["min"]["q"].erase(0); }},
         {"rank.min.index", [](json& k) { k["measures"]["rank"]["min"]["index"] = -5; }},
         {"rank.min.index",
@@ -293,6 +294,14 @@ TEST(SweepCli, CartesianArmQuantilesAndWorkspaceHaveClosedForms) {
   const json r = json::parse(output_of({"sweep", ppp, "--samples=2000", "--workspace",
                                         "--voxel=0.5", "--task=position", "-f", "json"}));
   EXPECT_EQ(r.at("workspace").at("voxels"), 27);
+  // All 27 are hit long before the last 200 samples (the chance that one is still empty after
+  // 1800 samples is below 27 (63/64)^1800 ~ 1e-11): none of those is new, the count converged.
+  EXPECT_EQ(r.at("workspace").at("voxels_new_in_last_tenth"), 0.0);
+  // An edge of 1e-4 holds about one sample per voxel in the unit cube: every sample is new.
+  const json fine = json::parse(output_of({"sweep", ppp, "--samples=200", "--workspace",
+                                           "--voxel=1e-4", "--task=position", "-f", "json"}));
+  EXPECT_EQ(fine.at("workspace").at("voxels"), 200);
+  EXPECT_EQ(fine.at("workspace").at("voxels_new_in_last_tenth"), 1.0);
   for (int c = 0; c < 3; ++c) {
     const double lo = r.at("workspace").at("min")[c], hi = r.at("workspace").at("max")[c];
     EXPECT_TRUE(lo >= 0 && lo < 0.02 && hi <= 1 && hi > 0.98) << lo << " " << hi;

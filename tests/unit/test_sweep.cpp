@@ -114,6 +114,7 @@ void expect_same(const SweepSummary& a, const SweepSummary& b, const std::string
     EXPECT_EQ(x.max.value, y.max.value) << what << " " << m;
   }
   EXPECT_EQ(a.sorted_voxels(), b.sorted_voxels()) << what;
+  EXPECT_TRUE(a.voxels == b.voxels) << what << ": the voxels' first sample indices differ";
   EXPECT_EQ(a.lo, b.lo) << what;
   EXPECT_EQ(a.hi, b.hi) << what;
 }
