@@ -146,7 +146,10 @@ double LogHistogram::quantile(double p) const {
 }
 
 double MeasureSummary::quantile(double p, bool exact_mode) const {
-  if (!exact_mode) return sketch.quantile(p);
+  // A bin's centre can lie beyond the exact extremes (all values 1: centre 1.0005); every true
+  // quantile lies within them, so clamping keeps the error bound.
+  if (!exact_mode)
+    return count ? std::clamp(sketch.quantile(p), min.value, max.value) : sketch.quantile(p);
   return linear_quantile(exact.size(), p, [&](std::uint64_t j) { return exact[j]; });
 }
 
@@ -167,7 +170,10 @@ void SweepSummary::merge(const SweepSummary& o) {
   if (workspace) {
     lo = lo.cwiseMin(o.lo);
     hi = hi.cwiseMax(o.hi);
-    voxels.insert(o.voxels.begin(), o.voxels.end());
+    for (const auto& [key, first] : o.voxels) {
+      const auto [it, inserted] = voxels.emplace(key, first);
+      if (!inserted) it->second = std::min(it->second, first);
+    }
   }
 }
 
@@ -176,9 +182,17 @@ void SweepSummary::finish() {
 }
 
 std::vector<std::uint64_t> SweepSummary::sorted_voxels() const {
-  std::vector<std::uint64_t> v(voxels.begin(), voxels.end());
+  std::vector<std::uint64_t> v;
+  v.reserve(voxels.size());
+  for (const auto& kv : voxels) v.push_back(kv.first);
   std::sort(v.begin(), v.end());
   return v;
+}
+
+std::uint64_t SweepSummary::voxels_first_hit_from(long long from) const {
+  std::uint64_t n = 0;
+  for (const auto& kv : voxels) n += kv.second >= from;
+  return n;
 }
 
 double default_voxel(const Robot& robot, const Target& target) {
@@ -259,13 +273,15 @@ SweepSummary run_sweep(const TaskAnalysis& prototype, const SweepSpec& spec, con
         s.hi = s.hi.cwiseMax(p);
         std::uint64_t key = 0;
         for (int c = 0; c < 3; ++c) {
-          const double f = std::floor((p(c) - origin(c)) / voxel);
+          // Voxel centres on origin + voxel * (i, j, k): positions on a lattice of that spacing
+          // (a grid sweep of a Cartesian arm) sit at centres, far from the round-off of faces.
+          const double f = std::floor((p(c) - origin(c)) / voxel + 0.5);
           const long long v = static_cast<long long>(std::clamp(f, -1e7, 1e7)) + kVoxelOffset;
           if (v < 0 || v >= 2 * kVoxelOffset)
             throw std::invalid_argument("the voxel size is too small for this arm's reach");
           key = (key << 21) | static_cast<std::uint64_t>(v);
         }
-        s.voxels.insert(key);
+        s.voxels.emplace(key, i);  // a worker's indices increase: the first is the smallest
       }
     }
     const long long d = done.fetch_add(e - b) + (e - b);
