@@ -58,9 +58,24 @@ double map_measure_value(const TaskAnalysis& a, MapMeasure m) {
   return nan;
 }
 
-double MapAxis::value(int k) const {
+bool map_measure_identically_zero(const TaskAnalysis& a, MapMeasure m) {
+  const int r = a.rank_max(), rows = a.m(), n = a.n();
+  switch (m) {
+    case MapMeasure::Manipulability:
+      return rows > n || r < rows;
+    case MapMeasure::InverseCondition:
+    case MapMeasure::Condition:
+      return r < std::min(rows, n);
+    default:
+      return false;
+  }
+}
+
+double MapAxis::given(int k) const {
+  if (k <= 0) return lo;
   if (k >= points - 1) return hi;
-  return lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(points - 1);
+  const double t = static_cast<double>(k) / static_cast<double>(points - 1);
+  return lo * (1 - t) + hi * t;
 }
 
 namespace {
@@ -191,8 +206,8 @@ Minor choose_minor(const TaskAnalysis& prototype, const MapSpec& spec, bool& eve
   Eigen::MatrixXd widest;
   for (int i = 0; i < k; ++i)
     for (int j = 0; j < k; ++j) {
-      q(spec.x.joint) = spec.x.lo + (spec.x.hi - spec.x.lo) * (j + 0.5) / k;
-      q(spec.y.joint) = spec.y.lo + (spec.y.hi - spec.y.lo) * (i + 0.5) / k;
+      q(spec.x.joint) = spec.x.at((j + 0.5) / k);
+      q(spec.y.joint) = spec.y.at((i + 0.5) / k);
       a.compute(q, TaskAnalysis::Needs::Values);
       if (!a.singular()) everywhere = false;
       D.push_back(a.decision_matrix());
@@ -263,8 +278,12 @@ MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_
   // Grid points of rows [row_begin, last): the cells of the last output row need the next row.
   const int last = std::min(row_end + (contour ? 1 : 0), spec.y.points);
   const int point_rows = last - row_begin;
-  std::vector<double> value(static_cast<size_t>(point_rows) * cols), ind(value.size());
-  std::vector<char> singular(value.size());
+  // The values go straight into the result (the extra row is cut off after the contouring);
+  // per cell, 8 bytes of value and 8 of indicator.
+  std::vector<double>& value = out.values;
+  value.assign(static_cast<size_t>(point_rows) * cols, 0.0);
+  std::vector<double> ind(contour ? value.size() : 0);
+  std::vector<long long> singular_in_row(static_cast<size_t>(point_rows));
   const int cell_rows = contour ? std::max(0, std::min(row_end, spec.y.points - 1) - row_begin) : 0;
   const double total = point_rows + cell_rows;
   std::atomic<long long> done{0};
@@ -285,7 +304,7 @@ MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_
         const size_t c = static_cast<size_t>(ii) * cols + j;
         E.at(spec.x.value(j), y);
         value[c] = map_measure_value(E.a, spec.measure);
-        singular[c] = E.a.singular();
+        singular_in_row[static_cast<size_t>(ii)] += E.a.singular();
         if (contour) ind[c] = minor_det(E.a.decision_matrix(), minor);
       }
     }
@@ -293,9 +312,7 @@ MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_
     report(w);
   });
   for (int ii = 0; ii < row_end - row_begin; ++ii)
-    for (int j = 0; j < cols; ++j)
-      out.singular_points += singular[static_cast<size_t>(ii) * cols + j];
-  out.values.assign(value.begin(), value.begin() + static_cast<long>(row_end - row_begin) * cols);
+    out.singular_points += singular_in_row[static_cast<size_t>(ii)];
 
   // Marching squares, cell row by cell row, each into its own slot.
   std::vector<std::vector<MapSegment>> segs(static_cast<size_t>(cell_rows));
@@ -327,8 +344,10 @@ MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_
         side[static_cast<size_t>(j)] = edge(0, j, 1, j);
       }
       std::vector<MapSegment>& out_row = segs[static_cast<size_t>(ii)];
+      // A segment of zero length (both crossings at one grid point) draws nothing.
       auto add = [&](const Crossing& a, const Crossing& b) {
-        if (a.singular && b.singular) out_row.push_back({a.p.x(), a.p.y(), b.p.x(), b.p.y()});
+        if (a.singular && b.singular && a.p != b.p)
+          out_row.push_back({a.p.x(), a.p.y(), b.p.x(), b.p.y()});
       };
       for (int j = 0; j + 1 < cols; ++j) {
         const size_t J = static_cast<size_t>(j);
@@ -360,6 +379,7 @@ MapRows compute_map(const TaskAnalysis& prototype, const MapSpec& spec, int row_
     report(w);
   });
   for (auto& s : segs) out.singular.insert(out.singular.end(), s.begin(), s.end());
+  value.resize(static_cast<size_t>(row_end - row_begin) * cols);
   if (progress) progress(1.0);
   return out;
 }

@@ -25,14 +25,25 @@ MapMeasure parse_map_measure(const std::string& text);
 const char* map_measure_name(MapMeasure m);
 // The measure at the analysis' last compute() (NaN where undefined).
 double map_measure_value(const TaskAnalysis& a, MapMeasure m);
+// Whether measure m of the analysis' task is 0 (or undefined) at every configuration, because of
+// the task's shape: manipulability where m > n or rank_max < m; inverse-condition (0) and
+// condition (undefined) where rank_max < min(m, n).
+bool map_measure_identically_zero(const TaskAnalysis& a, MapMeasure m);
 
 // One axis of a map: joint `joint` (0-based) at `points` >= 2 values from lo to hi, end points
-// included: value(k) = lo + (hi - lo) k / (points - 1), exactly hi at k = points - 1.
+// included, computed in the user's unit (deg with --deg) as lo (1 - t) + hi t, t = k / (points
+// - 1): exact ends, an exact 0 in the middle of a symmetric range, exact integers of degrees;
+// then times `unit` (rad or length per given unit) for the kinematics.
 struct MapAxis {
   int joint = 0;
-  double lo = 0, hi = 0;  // rad (revolute) or length units (prismatic)
+  double lo = 0, hi = 0;  // given units: rad (or deg, see unit) for revolute, length for prismatic
   int points = 200;
-  double value(int k) const;
+  double unit = 1;  // rad (or length) per given unit: pi / 180 for a revolute joint with --deg
+  // The grid value k in given units, and in rad / length units.
+  double given(int k) const;
+  double value(int k) const { return given(k) * unit; }
+  // The point at fraction t in [0, 1] of the range, rad / length units.
+  double at(double t) const { return (lo * (1 - t) + hi * t) * unit; }
 };
 
 struct MapSpec {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 
+#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "configuration.hpp"
 #include "errors.hpp"
@@ -22,6 +23,13 @@
 namespace moro::cli {
 
 namespace {
+
+// The cost of a map per cell, measured on the Puma 560 (--grid=600, --threads=1; docs/cli.md,
+// "moro-cli map"): user time, and peak memory of moro-cli (values, indicator, JSON text) plus,
+// for a picture, the helper's reading of the document.
+constexpr double kMicrosecondsPerCell = 5;  // one core, 6 joints
+constexpr double kBytesPerCell = 45;        // JSON or CSV output
+constexpr double kPictureBytesPerCell = 130;
 
 struct MapOptions : AnalysisOptions {
   std::string over;
@@ -110,7 +118,8 @@ int parse_joint(const Robot& robot, const std::string& text) {
                    " (or joint names of the robot file), got '" + text.substr(0, 40) + "'");
 }
 
-// One number of --range (expressions allowed; with --deg no pi: it would read as degrees).
+// One number of --range (expressions allowed; with --deg no pi for a revolute joint: it would
+// read as degrees; a prismatic joint's values are lengths either way).
 double range_number(const std::string& text, bool deg, const std::string& whole) {
   if (deg && text.find("pi") != std::string::npos)
     throw UsageError("--range: with --deg, expected values in degrees (no pi), got '" +
@@ -161,20 +170,22 @@ MapAxis make_axis(Setup& s, int joint0, const std::string* range, int points,
   const double u = s.unit(joint0);
   const std::string qj = "q" + std::to_string(j);
   const auto& limits = s.robot.joint(j).limits;
+  ax.unit = u;
   if (range) {
     const std::vector<std::string> lohi = split(*range, ':');
     if (lohi.size() != 2)
       throw UsageError(
           "--range: expected lo:hi,lo:hi (numbers or expressions such as -pi:pi), got '" + *range +
           "'");
-    const double lo = range_number(lohi[0], c.deg, *range);
-    const double hi = range_number(lohi[1], c.deg, *range);
+    const bool deg = c.deg && s.robot.is_revolute(j);
+    const double lo = range_number(lohi[0], deg, *range);
+    const double hi = range_number(lohi[1], deg, *range);
     if (!(lo < hi))
       throw UsageError("--range: expected lo < hi for " + qj + ", got '" + *range + "'");
-    ax.lo = lo * u;
-    ax.hi = hi * u;
-    if (limits && (ax.lo < limits->lo - 1e-12 * std::max(1.0, std::abs(limits->lo)) ||
-                   ax.hi > limits->hi + 1e-12 * std::max(1.0, std::abs(limits->hi)))) {
+    ax.lo = lo;
+    ax.hi = hi;
+    if (limits && (lo * u < limits->lo - 1e-12 * std::max(1.0, std::abs(limits->lo)) ||
+                   hi * u > limits->hi + 1e-12 * std::max(1.0, std::abs(limits->hi)))) {
       const std::string msg = qj + " range [" + number_text(lo) + ", " + number_text(hi) +
                               "] goes beyond its limits [" + number_text(limits->lo / u) + ", " +
                               number_text(limits->hi / u) + "]" + (u != 1.0 ? " (deg)" : "");
@@ -184,16 +195,16 @@ MapAxis make_axis(Setup& s, int joint0, const std::string* range, int points,
     return ax;
   }
   if (limits && limits->lo < limits->hi) {
-    ax.lo = limits->lo;
-    ax.hi = limits->hi;
+    ax.lo = limits->lo / u;
+    ax.hi = limits->hi / u;
     return ax;
   }
   if (!s.robot.is_revolute(j))
     throw UsageError("--range: " + qj +
                      " is a prismatic joint without limits in the robot file: expected --range "
                      "giving its lo:hi");
-  ax.lo = -M_PI;
-  ax.hi = M_PI;
+  ax.lo = c.deg ? -180 : -M_PI;
+  ax.hi = c.deg ? 180 : M_PI;
   s.notes.push_back(std::string("map: ") + qj +
                     " has no limits in the robot file: mapped over [-pi, pi]" +
                     (c.deg ? " = [-180, 180] deg" : ""));
@@ -231,18 +242,29 @@ Setup setup_map(const MapOptions& o, std::pair<int, int> grid, MapMeasure measur
   s.spec.y = make_axis(s, jy, ranges.empty() ? nullptr : &ranges[1], grid.second, o.common);
   s.spec.measure = measure;
 
-  s.q_given = Eigen::VectorXd::Zero(n);
-  if (!o.common.q.empty()) {
-    Output sink;  // nothing is written: --q is only parsed and validated
-    std::vector<int> outside;
-    for_each_input(o.common, s.robot, {}, sink, nullptr, [&](const Input& in) {
-      s.q_given = in.given;
-      outside = in.outside_limits;
-    });
-    for (int j : outside)
-      if (j - 1 != jx && j - 1 != jy)
-        s.notes.push_back("map: --q: q" + std::to_string(j) + " = " +
-                          number_text(s.q_given(j - 1)) + " outside its limits");
+  // --q (or its default, all 0) is validated like every --q, except that the two mapped joints'
+  // entries are ignored, so their limits do not matter.
+  CommonOptions c = o.common;
+  const bool implicit = c.q.empty();
+  if (implicit)
+    for (int j = 0; j < n; ++j) c.q += j ? ",0" : "0";
+  c.strict_limits = false;  // checked below, without the mapped joints
+  Output sink;              // nothing is written: --q is only parsed and validated
+  std::vector<int> outside;
+  for_each_input(c, s.robot, {}, sink, nullptr, [&](const Input& in) {
+    s.q_given = in.given;
+    outside = in.outside_limits;
+  });
+  for (int j : outside) {
+    if (j - 1 == jx || j - 1 == jy) continue;
+    const auto& l = *s.robot.joint(j).limits;
+    const double u = s.unit(j - 1);
+    const std::string msg = std::string(implicit ? "--q (default 0)" : "--q") + ": q" +
+                            std::to_string(j) + " = " + number_text(s.q_given(j - 1)) +
+                            " outside its limits [" + number_text(l.lo / u) + ", " +
+                            number_text(l.hi / u) + "]" + (u != 1.0 ? " (deg)" : "");
+    if (o.common.strict_limits) throw ConfigError(msg + " (--strict-limits)");
+    s.notes.push_back("map: " + msg);
   }
   s.spec.q = s.q_given.cwiseProduct(s.unit);
   return s;
@@ -252,13 +274,12 @@ void write_csv(const Setup& s, const MapRows& rows, int precision, std::string& 
   const std::string& lx = "q" + std::to_string(s.spec.x.joint + 1);
   const std::string& ly = "q" + std::to_string(s.spec.y.joint + 1);
   out += lx + "," + ly + "," + map_measure_name(s.spec.measure) + "\n";
-  const double ux = s.unit(s.spec.x.joint), uy = s.unit(s.spec.y.joint);
   const int cols = s.spec.x.points;
   for (int i = rows.row_begin; i < rows.row_end; ++i)
     for (int j = 0; j < cols; ++j) {
-      append_number(out, s.spec.x.value(j) / ux, precision);
+      append_number(out, s.spec.x.given(j) + 0.0, precision);
       out += ',';
-      append_number(out, s.spec.y.value(i) / uy, precision);
+      append_number(out, s.spec.y.given(i) + 0.0, precision);
       out += ',';
       const double v = rows.values[static_cast<size_t>(i - rows.row_begin) * cols + j];
       if (std::isfinite(v)) append_number(out, v, precision);
@@ -287,17 +308,27 @@ void write_document(const Setup& s, const TaskAnalysis& a, const MapRows& rows,
   w.key("names").strings({s.robot.joint(sp.x.joint + 1).name, s.robot.joint(sp.y.joint + 1).name});
   w.key("units").strings(
       {unit_name(s.robot, sp.x.joint, ux != 1.0), unit_name(s.robot, sp.y.joint, uy != 1.0)});
+  // The whole grid, also in a shard: shards of different maps must not merge.
+  w.key("grid").integers({sp.x.points, sp.y.points});
+  w.key("range").begin_array();
+  for (const MapAxis* ax : {&sp.x, &sp.y})
+    w.begin_array().value(no_negative_zero(ax->lo)).value(no_negative_zero(ax->hi)).end_array();
+  w.end_array();
   w.key("x").begin_array();
-  for (int j = 0; j < cols; ++j) w.value(no_negative_zero(sp.x.value(j) / ux));
+  for (int j = 0; j < cols; ++j) w.value(no_negative_zero(sp.x.given(j)));
   w.end_array();
   w.key("y").begin_array();
-  for (int i = rows.row_begin; i < rows.row_end; ++i) w.value(no_negative_zero(sp.y.value(i) / uy));
+  for (int i = rows.row_begin; i < rows.row_end; ++i) w.value(no_negative_zero(sp.y.given(i)));
   w.end_array();
   w.key("measure").value(map_measure_name(sp.measure));
   w.key("task").strings(s.task.names());
   write_target(w, s.target);
   w.key("frame").value(frame_name(s.frame));
   w.key("q").vector((s.q_given.array() + 0.0).matrix());
+  std::vector<std::string> q_units;
+  for (int j = 0; j < s.robot.dof(); ++j)
+    q_units.push_back(unit_name(s.robot, j, s.unit(j) != 1.0));
+  w.key("q_units").strings(q_units);
   w.key("rank_max").value(a.rank_max());
   w.key("tolerance").value(a.tolerance());
   w.key("values").begin_array();
@@ -354,6 +385,10 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
         throw UsageError(opt->get_name() +
                          ": expected a picture --output (.png, .svg or .pdf), got '" +
                          o.output.substr(0, 80) + "'");
+  if (kind == OutputKind::Csv && sharded)
+    throw UsageError(
+        "--shard: expected a JSON --output for a shard (a CSV shard cannot be merged), got '" +
+        o.output.substr(0, 80) + "'");
   if (kind == OutputKind::Picture) {
     if (sharded)
       throw UsageError(
@@ -372,6 +407,26 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
   for (const std::string& n : s.notes) note(n);
   const TaskAnalysis prototype(s.robot, s.task, s.target, s.frame, TolerancePolicy{s.tol});
   const auto [row_begin, row_end] = shard_range(s.spec.y.points, shard);
+  const double cells = static_cast<double>(row_end - row_begin) * s.spec.x.points;
+  if (cells > 1e6) {
+    // Measured (docs/cli.md, "moro-cli map"): per cell, about kMicrosecondsPerCell of one core
+    // for a 6-joint arm and kBytesPerCell of memory at round-trip precision (values, indicator
+    // and the JSON text); a picture's helper needs about 2.5 times the JSON text again.
+    const double mb =
+        cells * (kind == OutputKind::Picture ? kPictureBytesPerCell : kBytesPerCell) / 1e6;
+    const double sec = cells * kMicrosecondsPerCell * 1e-6 * s.robot.dof() / 6 / threads;
+    note("map: " + number_text(cells) + " cells: expect about " + number_text(std::ceil(mb)) +
+         " MB of memory and " + number_text(std::ceil(sec)) + " s on " + std::to_string(threads) +
+         " thread" + (threads == 1 ? "" : "s") + " (a smaller --grid is quicker)");
+  }
+  if (map_measure_identically_zero(prototype, measure))
+    note(std::string("map: ") + map_measure_name(measure) +
+         (measure == MapMeasure::Condition ? " is undefined" : " is 0") +
+         " at every cell: the task has " + std::to_string(prototype.m()) + " rows for " +
+         std::to_string(prototype.n()) + " joints and rank at most " +
+         std::to_string(prototype.rank_max()) +
+         "; choose a task of at most that many rows (e.g. "
+         "--task=vx,vy for a planar arm) or --measure=sigma-min");
   const MapRows rows =
       compute_map(prototype, s.spec, static_cast<int>(row_begin), static_cast<int>(row_end),
                   threads, terminal_progress("mapping"));
@@ -381,6 +436,17 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
          " at every one of the 7 x 7 configurations sampled, " +
          std::to_string(rows.singular_points) + " of " + std::to_string(rows.values.size()) +
          " grid points): nothing to contour, singular_segments is empty; another --q may help");
+  else if (rows.singular_points > 0 &&
+           (prototype.rank_max() < prototype.n() || rows.singular.empty()))
+    // With fewer task directions than joints the singular set of a plane of two joints is
+    // generically isolated points, which a contour cannot show.
+    note("map: " + std::to_string(rows.singular_points) +
+         " singular grid point(s) (rank < rank_max = " + std::to_string(prototype.rank_max()) +
+         "); isolated singular points are not drawn in singular_segments" +
+         (prototype.rank_max() < prototype.n()
+              ? " (rank_max < " + std::to_string(prototype.n()) +
+                    " joints: the singular set is generically isolated points)"
+              : ""));
 
   const std::vector<std::string> over = split(o.over, ',');
   std::string text;
@@ -401,10 +467,11 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
     out.flush();
     return;
   }
-  std::ofstream f(o.output, std::ios::binary | std::ios::trunc);
-  if (f) f.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (f) f.close();
-  if (!f) throw std::runtime_error("map: --output: cannot write '" + o.output + "'");
+  try {
+    write_file_atomically(o.output, text);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("map: --output: ") + e.what());
+  }
 }
 
 }  // namespace
@@ -414,6 +481,10 @@ void add_map(CLI::App& app, Registry& registry) {
   CLI::App* sub = app.add_subcommand(
       "map", "a measure of the task Jacobian over a grid of two joints, with the singular set");
   add_common_options(sub, o->common, /*with_q=*/false);
+  sub->get_option("--precision")
+      ->description(
+          "significant digits of the numbers written (JSON, CSV), 1..17 (default: JSON "
+          "round-trip, the shortest text that reads back as the same number)");
   // The output's kind comes from --output's extension; a map has no table to colour.
   sub->remove_option(sub->get_option("--format"));
   sub->remove_option(sub->get_option("--color"));

@@ -1,10 +1,12 @@
 #include "map_merge.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "errors.hpp"
 #include "json_writer.hpp"
+#include "moro/map.hpp"
 
 namespace moro::cli {
 
@@ -27,25 +29,17 @@ struct Key {
   bool optional;
 };
 constexpr Key kKeys[] = {
-    {"robot", Kind::String, false},
-    {"dof", Kind::Integer, false},
-    {"over", Kind::Strings, false},
-    {"joints", Kind::Integers, false},
-    {"names", Kind::Strings, false},
-    {"units", Kind::Strings, false},
-    {"x", Kind::Numbers, false},
-    {"y", Kind::Numbers, false},
-    {"measure", Kind::String, false},
-    {"task", Kind::Strings, false},
-    {"target", Kind::String, false},
-    {"link", Kind::Integer, true},
-    {"point", Kind::Numbers, true},
-    {"frame", Kind::String, false},
-    {"q", Kind::Numbers, false},
-    {"rank_max", Kind::Integer, false},
-    {"tolerance", Kind::Number, false},
-    {"values", Kind::NumberRows, false},
-    {"singular_segments", Kind::NumberRows, false},
+    {"robot", Kind::String, false},      {"dof", Kind::Integer, false},
+    {"over", Kind::Strings, false},      {"joints", Kind::Integers, false},
+    {"names", Kind::Strings, false},     {"units", Kind::Strings, false},
+    {"grid", Kind::Integers, false},     {"range", Kind::NumberRows, false},
+    {"x", Kind::Numbers, false},         {"y", Kind::Numbers, false},
+    {"measure", Kind::String, false},    {"task", Kind::Strings, false},
+    {"target", Kind::String, false},     {"link", Kind::Integer, true},
+    {"point", Kind::Numbers, true},      {"frame", Kind::String, false},
+    {"q", Kind::Numbers, false},         {"q_units", Kind::Strings, false},
+    {"rank_max", Kind::Integer, false},  {"tolerance", Kind::Number, false},
+    {"values", Kind::NumberRows, false}, {"singular_segments", Kind::NumberRows, false},
 };
 
 bool concatenated(const std::string& k) {
@@ -128,7 +122,7 @@ struct Part {
 
 std::string merge_maps(const std::vector<json>& docs, const std::vector<std::string>& sources,
                        int precision) {
-  if (docs.empty()) throw UsageError("merge: expected map documents, got none");
+  if (docs.empty()) throw UsageError("expected map documents, got none");
   std::vector<Part> parts;
   for (size_t d = 0; d < docs.size(); ++d) {
     const json& doc = docs[d];
@@ -137,28 +131,34 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
     for (const Key& k : kKeys) {
       if (!doc.contains(k.name)) {
         if (k.optional) continue;
-        throw UsageError(src + ": expected the map key \"" + k.name + "\", got none");
+        throw ConfigError(src + ": expected the map key \"" + k.name + "\", got none");
       }
       if (!kind_ok(doc[k.name], k.kind))
-        throw UsageError(src + ": map key \"" + k.name + "\" has the wrong type");
+        throw ConfigError(src + ": map key \"" + k.name + "\" has the wrong type");
     }
     Part p{&doc, src};
     const long long rows = static_cast<long long>(doc["y"].size());
+    if (doc["grid"].size() != 2 || doc["range"].size() != 2 || doc["range"][0].size() != 2 ||
+        doc["range"][1].size() != 2 || doc["grid"][0].get<long>() != long(doc["x"].size()) ||
+        doc["grid"][1].get<long>() < 2)
+      throw ConfigError(src +
+                        ": expected \"grid\": [nx, ny] with nx = len(x) and \"range\": "
+                        "[[xlo, xhi], [ylo, yhi]]");
     if (doc["values"].size() != doc["y"].size())
-      throw UsageError(src + ": expected one \"values\" row per \"y\", got " +
-                       std::to_string(doc["values"].size()) + " and " + std::to_string(rows));
+      throw ConfigError(src + ": expected one \"values\" row per \"y\", got " +
+                        std::to_string(doc["values"].size()) + " and " + std::to_string(rows));
     for (const json& row : doc["values"])
       if (row.size() != doc["x"].size())
-        throw UsageError(src + ": expected \"values\" rows of " + std::to_string(doc["x"].size()) +
-                         " (one per \"x\"), got " + std::to_string(row.size()));
+        throw ConfigError(src + ": expected \"values\" rows of " + std::to_string(doc["x"].size()) +
+                          " (one per \"x\"), got " + std::to_string(row.size()));
     const bool sharded = doc.contains("shard");
     if (sharded != doc.contains("rows"))
-      throw UsageError(src + ": expected \"shard\" and \"rows\" together, got one of them");
+      throw ConfigError(src + ": expected \"shard\" and \"rows\" together, got one of them");
     if (sharded) {
       const json& r = doc["rows"];
       if (!doc["shard"].is_string() || !r.is_array() || r.size() != 2 ||
           !r[0].is_number_integer() || !r[1].is_number_integer())
-        throw UsageError(src + ": expected \"shard\": \"K/N\" and \"rows\": [begin, end]");
+        throw ConfigError(src + ": expected \"shard\": \"K/N\" and \"rows\": [begin, end]");
       const std::string s = doc["shard"].get<std::string>();
       const size_t slash = s.find('/');
       try {
@@ -168,13 +168,13 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
         p.k = p.n = 0;
       }
       if (slash == std::string::npos || p.k < 1 || p.k > p.n)
-        throw UsageError(src + ": expected \"shard\": \"K/N\", got '" + s.substr(0, 40) + "'");
+        throw ConfigError(src + ": expected \"shard\": \"K/N\", got '" + s.substr(0, 40) + "'");
       p.begin = r[0].get<long long>();
       p.end = r[1].get<long long>();
       if (p.end - p.begin != rows)
-        throw UsageError(src + ": \"rows\" [" + std::to_string(p.begin) + ", " +
-                         std::to_string(p.end) + ") do not match its " + std::to_string(rows) +
-                         " rows of \"y\"");
+        throw ConfigError(src + ": \"rows\" [" + std::to_string(p.begin) + ", " +
+                          std::to_string(p.end) + ") do not match its " + std::to_string(rows) +
+                          " rows of \"y\"");
     } else {
       p.end = rows;
     }
@@ -203,7 +203,7 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
                    [](const Part* a, const Part* b) { return a->k < b->k; });
   const long long n = first.n;
   if (!first.doc->contains("shard") && order.size() != 1)
-    throw UsageError("merge: expected one unsharded map or the shards of one map, got " +
+    throw UsageError("expected one unsharded map or the shards of one map, got " +
                      std::to_string(order.size()) + " maps without \"shard\" (" + first.source +
                      ", " + order[1]->source + ", ...)");
   for (size_t i = 1; i < order.size(); ++i)
@@ -212,7 +212,7 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
                        std::to_string(n) + " given twice (also " + order[i - 1]->source + ")");
   for (long long k = 1, i = 0; k <= n; ++k, ++i)
     if (i >= static_cast<long long>(order.size()) || order[static_cast<size_t>(i)]->k != k)
-      throw UsageError("merge: shard " + std::to_string(k) + "/" + std::to_string(n) +
+      throw UsageError("shard " + std::to_string(k) + "/" + std::to_string(n) +
                        " of the map is missing");
   // Rows must tile [0, total) exactly as shard_range cuts it.
   const long long total = order.back()->end;
@@ -225,6 +225,24 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
                        std::to_string(n) + " of " + std::to_string(total) + " rows, got [" +
                        std::to_string(p.begin) + ", " + std::to_string(p.end) + ")");
   }
+  // The rows must be the whole grid's y axis ("grid" and "range" agree already): each value
+  // within half a cell of its row's, whatever --precision the shards were written with.
+  const json& grid = (*first.doc)["grid"];
+  const json& range = (*first.doc)["range"][1];
+  const MapAxis y_axis{0, number_of(range[0]), number_of(range[1]), grid[1].get<int>()};
+  if (total != y_axis.points)
+    throw UsageError(first.source + ": expected " + std::to_string(y_axis.points) +
+                     " rows (\"grid\"), got " + std::to_string(total));
+  const double half = 0.5 * std::abs(y_axis.hi - y_axis.lo) / (y_axis.points - 1);
+  for (const Part* p : order)
+    for (long long i = p->begin; i < p->end; ++i) {
+      const double y = number_of((*p->doc)["y"][static_cast<size_t>(i - p->begin)]);
+      if (!(std::abs(y - y_axis.given(static_cast<int>(i))) <= half))
+        throw UsageError(p->source + ": \"y\" of row " + std::to_string(i) + " is " +
+                         std::to_string(y) + ", not the grid's " +
+                         std::to_string(y_axis.given(static_cast<int>(i))) +
+                         ": not a part of this map");
+    }
 
   std::string out;
   JsonWriter w(out, precision);

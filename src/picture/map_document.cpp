@@ -1,6 +1,7 @@
 #include "map_document.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -137,6 +138,21 @@ MapDocument parse_map_document(const std::string& input) {
     fail("'q': expected " + std::to_string(d.dof) + " values (dof), got " +
          std::to_string(d.q.size()));
 
+  if (doc.contains("q_units")) {
+    const json& qu = doc["q_units"];
+    if (!qu.is_array() || qu.size() != d.q.size())
+      fail("'q_units': expected an array of " + std::to_string(d.q.size()) + " units, got " +
+           kind(qu));
+    for (const json& u : qu) {
+      if (!u.is_string() || (u != "rad" && u != "deg" && u != "length"))
+        fail("'q_units': expected \"rad\", \"deg\" or \"length\", got " + u.dump().substr(0, 20));
+      d.q_units.push_back(u.get<std::string>());
+    }
+  } else {
+    const bool deg = d.units[0] == "deg" || d.units[1] == "deg";
+    d.q_units.assign(d.q.size(), deg ? "deg" : "rad");
+  }
+
   const json& values = key(doc, "values");
   if (!values.is_array() || values.size() != d.y.size())
     fail("'values': expected " + std::to_string(d.y.size()) + " rows (len(y)), got " +
@@ -164,6 +180,21 @@ MapDocument parse_map_document(const std::string& input) {
         {finite(s[0], where), finite(s[1], where), finite(s[2], where), finite(s[3], where)});
   }
   return d;
+}
+
+std::string fixed_joints_line(const MapDocument& d) {
+  std::string s;
+  for (int k = 1; k <= d.dof; ++k) {
+    if (k == d.joints[0] || k == d.joints[1]) continue;
+    char value[32];
+    std::snprintf(value, sizeof value, "%.6g", d.q[static_cast<size_t>(k - 1)] + 0.0);
+    std::string v = value;
+    if (v[0] == '-') v = "\u2212" + v.substr(1);
+    const std::string& u = d.q_units[static_cast<size_t>(k - 1)];
+    s += (s.empty() ? "" : ", ") + std::string("q") + std::to_string(k) + " = " + v +
+         (u == "length" ? " (length)" : " " + u);
+  }
+  return s;
 }
 
 }  // namespace moro::picture

@@ -22,7 +22,10 @@ struct MapDocument {
   std::string link;                  // "" unless given
   std::vector<double> point;         // empty unless given
   std::string frame;
-  std::vector<double> q;  // all dof joints, the fixed values (units as the axes')
+  std::vector<double> q;  // all dof joints, the fixed values (given units)
+  // The unit of each of q: "rad", "deg" or "length" ("q_units"; documents without it: the axes'
+  // angle unit for every joint).
+  std::vector<std::string> q_units;
   // values[i * x.size() + j] at (x[j], y[i]); NaN where the document has null.
   std::vector<double> values;
   std::vector<std::array<double, 4>> segments;  // x0, y0, x1, y1 in axis units
@@ -32,5 +35,9 @@ struct MapDocument {
 // what was expected (missing keys, wrong types, values not len(y) rows of len(x), non-finite or
 // non-monotonic x/y, a shard's document).
 MapDocument parse_map_document(const std::string& text);
+
+// The title's line of the joints held fixed, each with its unit, e.g. "q1 = 0 rad, q3 = 0.5
+// (length), q4 = 0.5 rad"; "" if the map is over all the joints.
+std::string fixed_joints_line(const MapDocument& d);
 
 }  // namespace moro::picture

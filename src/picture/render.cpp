@@ -253,35 +253,25 @@ std::array<std::string, 2> title_parts(const MapDocument& d, bool log) {
           "at " + target + ", " + d.frame + " frame"};
 }
 
-// "q1 = 0, q4 = 0, q5 = 0.5, q6 = 0 rad": the joints held fixed.
-std::string fixed_line(const MapDocument& d) {
-  std::string s;
-  for (int k = 1; k <= d.dof; ++k) {
-    if (k == d.joints[0] || k == d.joints[1]) continue;
-    s += (s.empty() ? "" : ", ") + std::string("q") + std::to_string(k) + " = " +
-         short_number(d.q[static_cast<size_t>(k - 1)]);
-  }
-  if (s.empty()) return s;
-  const bool deg = d.units[0] == "deg" || d.units[1] == "deg";
-  return s + (deg ? " deg" : " rad");
-}
-
 std::string axis_label(const MapDocument& d, int k) {
   std::string s = d.over[k];
   if (!d.names[k].empty()) s += " (" + d.names[k] + ")";
   return s + " [" + d.units[k] + "]";
 }
 
-// Where the cells of one axis lie: each grid value the centre of its cell.
+// Where the cells of one axis lie: each grid value the centre of its cell, the plot clipped to
+// the range of the values (half cells at the borders: no colour beyond the range mapped).
 struct AxisCells {
-  double lo, hi;  // edges of the outer cells, lo < hi
+  double lo, hi;  // the plotted range, lo < hi: the first and last value (one value: +-0.5)
+  double half;    // half a cell
   bool descending;
 };
 
 AxisCells cells(const std::vector<double>& v) {
   const double a = std::min(v.front(), v.back()), b = std::max(v.front(), v.back());
-  const double half = v.size() > 1 ? (b - a) / static_cast<double>(v.size() - 1) / 2 : 0.5;
-  return {a - half, b + half, v.size() > 1 && v.back() < v.front()};
+  if (v.size() < 2) return {a - 0.5, b + 0.5, 0.5, false};
+  const double half = (b - a) / static_cast<double>(v.size() - 1) / 2;
+  return {a, b, half, v.back() < v.front()};
 }
 
 enum class LegendKind { Singular, Undefined, NonPositive };
@@ -312,7 +302,7 @@ void render_map(cairo_t* cr, const MapDocument& d, const RenderOptions& o) {
     for (const std::string& part : parts)
       titles.push_back({part, text.fit(part, fs * 1.1, W - 2 * pad, true), true});
   }
-  const std::string fixed = fixed_line(d);
+  const std::string fixed = fixed_joints_line(d);
   if (!fixed.empty()) titles.push_back({fixed, text.fit(fixed, fs, W - 2 * pad), false});
   double top = pad + pad * 0.8;
   for (const TitleLine& t : titles) top += t.size * 1.25;
@@ -388,8 +378,11 @@ void render_map(cairo_t* cr, const MapDocument& d, const RenderOptions& o) {
     cairo_save(cr);
     cairo_rectangle(cr, px, py, pw, ph);
     cairo_clip(cr);
-    cairo_translate(cr, px, py);
-    cairo_scale(cr, pw / nx, ph / ny);
+    // The image spans the outer cells' edges, half a cell beyond the plotted range, clipped.
+    const double ix0 = X(cx.lo - (nx > 1 ? cx.half : 0)), ix1 = X(cx.hi + (nx > 1 ? cx.half : 0));
+    const double iy0 = Y(cy.hi + (ny > 1 ? cy.half : 0)), iy1 = Y(cy.lo - (ny > 1 ? cy.half : 0));
+    cairo_translate(cr, ix0, iy0);
+    cairo_scale(cr, (ix1 - ix0) / nx, (iy1 - iy0) / ny);
     cairo_set_source_surface(cr, img, 0, 0);
     cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
     cairo_paint(cr);
