@@ -17,6 +17,13 @@ target_compile_definitions(moro_unit_tests PRIVATE MORO_HAVE_KDL=1)
 find_package(urdfdom CONFIG REQUIRED)
 target_include_directories(moro_unit_tests PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(moro_unit_tests PRIVATE ${urdfdom_LIBRARIES})
+# The picture helper's document reader (no cairo in it): the title's fixed joints are tested on
+# documents moro-cli map writes (tests/unit/test_map_merge.cpp). Outside the unity batches: its
+# file-local names would meet the tests'.
+target_sources(moro_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_include_directories(moro_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/picture)
 gtest_discover_tests(moro_unit_tests DISCOVERY_TIMEOUT 60)
 # The test files are compiled in batches (unity build): most of a test file's compile time is
 # gtest's and Eigen's templates, instantiated once per batch instead of once per file. Test

@@ -436,17 +436,20 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
          " at every one of the 7 x 7 configurations sampled, " +
          std::to_string(rows.singular_points) + " of " + std::to_string(rows.values.size()) +
          " grid points): nothing to contour, singular_segments is empty; another --q may help");
-  else if (rows.singular_points > 0 &&
-           (prototype.rank_max() < prototype.n() || rows.singular.empty()))
+  else if (prototype.rank_max() < prototype.n())
     // With fewer task directions than joints the singular set of a plane of two joints is
-    // generically isolated points, which a contour cannot show.
-    note("map: " + std::to_string(rows.singular_points) +
-         " singular grid point(s) (rank < rank_max = " + std::to_string(prototype.rank_max()) +
-         "); isolated singular points are not drawn in singular_segments" +
-         (prototype.rank_max() < prototype.n()
-              ? " (rank_max < " + std::to_string(prototype.n()) +
-                    " joints: the singular set is generically isolated points)"
-              : ""));
+    // generically isolated points (or empty), which a contour cannot show.
+    note("map: rank_max = " + std::to_string(prototype.rank_max()) + " < " +
+         std::to_string(prototype.n()) +
+         " joints: where the singular set is isolated points, they are not drawn in "
+         "singular_segments (" +
+         std::to_string(rows.singular_points) + " of " + std::to_string(rows.values.size()) +
+         " grid points are singular)");
+  else if (!sharded && rows.singular.empty() && rows.singular_points > 0)
+    note("map: " + std::to_string(rows.singular_points) + " of " +
+         std::to_string(rows.values.size()) +
+         " grid points are singular but no singular curve was found: isolated singular points "
+         "(and curves along the border of the grid) are not drawn");
 
   const std::vector<std::string> over = split(o.over, ',');
   std::string text;

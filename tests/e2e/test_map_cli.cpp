@@ -1,10 +1,13 @@
 // moro-cli map end to end: every cell against numpy (tests/python/check_map_numpy.py), the 2R
 // closed form through the JSON document, CSV read back, shards and threads byte-identical to one
 // process (through merge_maps' twin, the map document's rows), and the usage errors.
+#include <dirent.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -37,6 +40,18 @@ TEST(MapCli, EveryCellOfEveryMeasureAgreesWithNumpy) {
                     "/tests/python/check_map_numpy.py " + kUR5 + " 0,1,2";
   for (const auto& f : files) cmd += " " + f;
   EXPECT_EQ(std::system(cmd.c_str()), 0) << "numpy oracle failed (or is missing): " << cmd;
+  // A square task (6 x 6, the indicator a determinant) at q5 != 0: the elbow (q3 = 0, inside a
+  // cell row of 8) and the shoulder curves, every segment end point singular in numpy.
+  std::string square = std::string(MORO_PYTHON3) + " " + MORO_SOURCE_DIR +
+                       "/tests/python/check_map_numpy.py " + kUR5 + " 0,1,2,3,4,5";
+  for (const char* m : {"manipulability", "rank"}) {
+    const auto r = run_cli({"map", kUR5, "--over=q2,q3", "--grid=9x8", "--q=0.3,0,0,-1.1,0.7,0.2",
+                            "--range=-pi:pi,-3:3", std::string("--measure=") + m});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_NE(json::parse(r.out)["singular_segments"].size(), 0u);
+    square += " " + moro::test::temp_file(r.out, ".json");
+  }
+  EXPECT_EQ(std::system(square.c_str()), 0) << "numpy oracle failed: " << square;
 }
 
 TEST(MapCli, Planar2RDocumentHoldsA1A2AbsSinQ2) {
@@ -175,14 +190,21 @@ TEST(MapCli, BadInputIsOneLineAndNothingOnStdout) {
       {{"map", k2R, "--over=q1,q2", "--shard=3/2"}, 2, {"--shard", "K/N"}},
       {{"map", k2R, "--over=q1,q2", "--shard=1/2", "--output=a.png"}, 2, {"--shard", "merge"}},
       {{"map", k2R, "--over=q1,q2", "--output=a.txt"}, 2, {"--output", "a.txt"}},
+      {{"map", k2R, "--over=q1,q2", "--shard=1/2", "--output=a.csv"}, 2, {"--shard", "CSV"}},
+      // The default --q (all 0) is validated too: the Stanford arm's boom q3 = 0 < 0.3048.
+      {{"map", moro::test::robot("stanford_arm.yaml"), "--over=q1,q2", "--grid=2",
+        "--strict-limits"},
+       4,
+       {"--q (default 0)", "q3 = 0", "outside its limits"}},
       {{"map", k2R, "--over=q1,q2", "--format=json"}, 2, {"--format"}},
       {{"map", k2R, "--over=q1,q2", "--q=0"}, 4, {"--q", "2"}},
       {{"map", kPuma, "--over=q2,q3", "--range=-3:3,-1:0", "--strict-limits"},
        4,
        {"--range", "q2", "beyond its limits"}},
-      {{"map", k2R, "--over=q1,q2", "--range=0:1,0:1", "--output=/nonexistent/dir/m.json"},
+      {{"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=3", "--range=0:1,0.5:1",
+        "--output=/nonexistent/dir/m.json"},
        5,
-       {"/nonexistent/dir/m.json"}},
+       {"/nonexistent/dir/m.json", "No such file or directory"}},
   };
   for (const Case& c : cases) {
     const auto r = run_cli(c.args);
@@ -190,6 +212,88 @@ TEST(MapCli, BadInputIsOneLineAndNothingOnStdout) {
     for (const auto& a : c.args) cmd += a + " ";
     EXPECT_EQ(moro::test::error_problems(r, c.code, c.mentions), "") << cmd << "\n" << r.err;
   }
+}
+
+TEST(MapCli, DefaultQIsValidatedAndTheMappedJointsAreNotChecked) {
+  // The Stanford arm's boom q3 = 0 is outside its limits [0.3048, 1.27]: a note, as for a --q.
+  const auto r = run_cli({"map", moro::test::robot("stanford_arm.yaml"), "--over=q1,q2", "--grid=2",
+                          "--task=position"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: map: --q (default 0): q3 = 0 outside its limits"), std::string::npos)
+      << r.err;
+  // The mapped joints' entries of --q are ignored, also by --strict-limits.
+  const auto s = run_cli(
+      {"map", kPuma, "--over=q2,q3", "--grid=3", "--q=0,900,0,0,50,0", "--deg", "--strict-limits"});
+  EXPECT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(s.err.find("900"), std::string::npos) << s.err;
+}
+
+TEST(MapCli, DegreeAxesAreExactAndPrismaticRangesMayUsePi) {
+  const auto r = run_cli({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--deg", "--grid=5x3",
+                          "--range=-180:180,-90:90"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json d = json::parse(r.out);
+  EXPECT_EQ(d["x"], json({-180, -90, 0, 90, 180}));
+  EXPECT_EQ(d["y"], json({-90, 0, 90}));
+  EXPECT_EQ(d["grid"], json({5, 3}));
+  EXPECT_EQ(d["range"], json({{-180, 180}, {-90, 90}}));
+  // SCARA q3 is prismatic: pi is a length there, even with --deg.
+  const auto p = run_cli({"map", moro::test::robot("scara.yaml"), "--over=q2,q3", "--deg",
+                          "--grid=3", "--range=-90:90,0:pi/20", "--task=vx,vy,vz"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_NEAR(json::parse(p.out)["y"][2].get<double>(), M_PI / 20, 1e-16);
+}
+
+TEST(MapCli, NotesForIsolatedSingularPointsAndMeasuresZeroEverywhere) {
+  // Planar 3R, task vx, vy: singular where the links are parallel, isolated points (here grid
+  // points); no segment.
+  const auto r = run_cli({"map", moro::test::robot("planar_3r.yaml"), "--over=q2,q3",
+                          "--task=vx,vy", "--measure=rank", "--grid=21"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("isolated points, they are not drawn"), std::string::npos) << r.err;
+  // Rank < 2 where the three links are parallel: q2, q3 in {-pi, 0, pi}, 3 x 3 grid points.
+  EXPECT_NE(r.err.find("(9 of 441 grid points are singular)"), std::string::npos) << r.err;
+  EXPECT_EQ(json::parse(r.out)["singular_segments"], json::array());
+  // Planar 2R with the default task (6 rows, rank at most 2): manipulability 0 at every cell.
+  const auto z = run_cli({"map", k2R, "--over=q1,q2", "--grid=3"});
+  ASSERT_EQ(z.exit_code, 0) << z.err;
+  EXPECT_NE(z.err.find("manipulability is 0 at every cell"), std::string::npos) << z.err;
+  EXPECT_NE(z.err.find("--task=vx,vy"), std::string::npos) << z.err;
+}
+
+TEST(MapCli, FileOutputIsWrittenWholeWithNoTemporaryLeft) {
+  char tmpl[] = "/tmp/moro-map-out-XXXXXX";
+  const std::string dir = mkdtemp(tmpl);
+  const std::string path = dir + "/m.json";
+  { std::ofstream(path) << "old"; }
+  const auto r =
+      run_cli({"map", k2R, "--over=q1,q2", "--task=vx,vy", "--grid=3", "--output=" + path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  EXPECT_EQ(json::parse(ss.str())["grid"], json({3, 3}));
+  // Only m.json in the directory: the temporary was renamed onto it.
+  std::vector<std::string> names;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* e = readdir(d))
+      if (e->d_name[0] != '.') names.push_back(e->d_name);
+    closedir(d);
+  }
+  EXPECT_EQ(names, std::vector<std::string>{"m.json"});
+  std::remove(path.c_str());
+  rmdir(dir.c_str());
+}
+
+TEST(MapCli, PrecisionHelpSaysNothingOfTables) {
+  const auto r = run_cli({"map", "--help"});
+  ASSERT_EQ(r.exit_code, 0);
+  const size_t at = r.out.find("--precision");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  // The option's text, up to the next option.
+  const std::string text = r.out.substr(at, r.out.find("\n  -", at) - at);
+  EXPECT_NE(text.find("JSON"), std::string::npos) << text;
+  EXPECT_EQ(text.find("table"), std::string::npos) << text;
 }
 
 TEST(MapCli, PrismaticJointWithoutLimitsAsksForRange) {

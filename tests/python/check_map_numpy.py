@@ -3,8 +3,10 @@
 classic DH table with numpy (docs/conventions.md: geometric Jacobian in {0}, joint i about
 z_{i-1}; the robot must have no base or tool transform) and compares each measure with the map
 document. Usage: check_map_numpy.py ROBOT.yaml TASK_ROWS MAP.json... (TASK_ROWS e.g. 0,1,2).
-Exit 0 when every cell agrees (1e-9 relative + 1e-12 absolute; rank exactly, away from the
-tolerance), else 1 with the first differences."""
+rank_max is computed here (the largest rank over random configurations), not read from the
+document; every end point of `singular_segments` must be singular in numpy: sigma_r / sigma_1 <
+1e-9, r = rank_max. Exit 0 when every cell agrees (1e-9 relative + 1e-12 absolute; rank exactly,
+away from the tolerance) and every end point is singular, else 1 with the first differences."""
 import json
 import math
 import sys
@@ -68,21 +70,44 @@ def measure(J, name, rank_max, tol):
     raise ValueError(name)
 
 
+def numpy_rank_max(dh, task):
+    """The generic rank of the task Jacobian: its largest rank over random configurations."""
+    rng = np.random.default_rng(11)
+    best = 0
+    for _ in range(200):
+        s = np.linalg.svd(jacobian(dh, rng.uniform(-math.pi, math.pi, len(dh)))[task, :],
+                          compute_uv=False)
+        best = max(best, int(np.sum(s > 1e-9 * s[0])))
+    return best
+
+
 def main():
     dh = load(sys.argv[1])
     task = [int(r) for r in sys.argv[2].split(",")]
+    rank_max = numpy_rank_max(dh, task)
     bad = []
     cells = 0
+    ends = 0
     for path in sys.argv[3:]:
         with open(path) as f:
             doc = json.load(f)
         jx, jy = doc["joints"][0] - 1, doc["joints"][1] - 1
         q = list(doc["q"])
+        if doc["rank_max"] != rank_max:
+            bad.append(f"{path}: rank_max {doc['rank_max']}, numpy {rank_max}")
+        for seg in doc["singular_segments"]:
+            for x, y in ((seg[0], seg[1]), (seg[2], seg[3])):
+                q[jx], q[jy] = x, y
+                s = np.linalg.svd(jacobian(dh, q)[task, :], compute_uv=False)
+                ends += 1
+                if not s[rank_max - 1] / s[0] < 1e-9:
+                    bad.append(f"{path} segment end ({x}, {y}): sigma_{rank_max} / sigma_1 = "
+                               f"{s[rank_max - 1] / s[0]}, not singular")
         for i, y in enumerate(doc["y"]):
             for j, x in enumerate(doc["x"]):
                 q[jx], q[jy] = x, y
                 J = jacobian(dh, q)[task, :]
-                want, sigma_r = measure(J, doc["measure"], doc["rank_max"], doc["tolerance"])
+                want, sigma_r = measure(J, doc["measure"], rank_max, doc["tolerance"])
                 got = doc["values"][i][j]
                 cells += 1
                 if want is None or got is None:
@@ -98,7 +123,7 @@ def main():
     if bad or cells == 0:
         print("\n".join(bad[:10]) or "no cells", file=sys.stderr)
         return 1
-    print(f"{cells} cells agree")
+    print(f"{cells} cells agree, {ends} segment end points singular")
     return 0
 
 

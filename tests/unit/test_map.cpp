@@ -85,6 +85,33 @@ TEST(Map, AxisEndsAreExact) {
   EXPECT_NEAR(ax.value(3), 0.7, 1e-15);
 }
 
+TEST(Map, AxisValuesAreExactInTheGivenUnit) {
+  // Degrees: lo (1 - t) + hi t in the given unit gives the integers, the midpoint exactly 0.
+  const MapAxis deg{0, -180, 180, 5, M_PI / 180};
+  const double want[] = {-180, -90, 0, 90, 180};
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(deg.given(k), want[k]) << k;
+  EXPECT_EQ(deg.value(2), 0.0);
+  EXPECT_EQ(deg.value(4), M_PI);
+  const MapAxis rad{0, -M_PI, M_PI, 21};
+  EXPECT_EQ(rad.given(10), 0.0);
+}
+
+TEST(Map, NoZeroLengthSegmentsAtAnIsolatedSingularGridPoint) {
+  // Review 11b, finding 7: the planar 3R arm with task vx, vy is singular at q2 = q3 = 0 (a point,
+  // and the other isolated points q2, q3 in {-pi, 0, pi}), here grid points; it used to give
+  // the segment [0, 0, 0, 0].
+  const moro::Robot robot = moro::load_robot(source("robots/planar_3r.yaml"));
+  const moro::TaskAnalysis a(robot, moro::parse_task("vx,vy"), moro::Target::tool());
+  MapSpec s;
+  s.x = MapAxis{1, -M_PI, M_PI, 21};
+  s.y = MapAxis{2, -M_PI, M_PI, 21};
+  s.q = Eigen::VectorXd::Zero(3);
+  s.measure = MapMeasure::Rank;
+  const MapRows r = moro::compute_map(a, s, 0, s.y.points, 1);
+  EXPECT_GE(r.singular_points, 1);
+  for (const auto& g : r.singular) EXPECT_TRUE(g.x0 != g.x1 || g.y0 != g.y1) << g.x0 << "," << g.y0;
+}
+
 TEST(Map, Planar2RSingularSegmentsLieOnSinQ2EqualsZero) {
   const moro::Robot robot = moro::load_robot(source("robots/planar_2r.yaml"));
   const moro::TaskAnalysis a(robot, moro::parse_task("vx,vy"), moro::Target::tool());

@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "errors.hpp"
+#include "map_document.hpp"
 #include "map_merge.hpp"
 
 // One namespace per file: the test files are compiled in batches (tests/CMakeLists.txt).
@@ -93,6 +94,21 @@ std::string refusal(const std::vector<json>& docs) {
     moro::cli::merge_maps(docs, sources, 0);
   } catch (const moro::cli::UsageError& e) {
     return e.what();
+  } catch (const moro::cli::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The message of the ConfigError (exit 4: a damaged document) merging `docs` throws, "" if none.
+std::string damage(const std::vector<json>& docs) {
+  std::vector<std::string> sources;
+  for (size_t i = 0; i < docs.size(); ++i) sources.push_back("doc" + std::to_string(i + 1));
+  try {
+    moro::cli::merge_maps(docs, sources, 0);
+  } catch (const moro::cli::ConfigError& e) {
+    return e.what();
+  } catch (const moro::cli::UsageError&) {
   }
   return "";
 }
@@ -135,6 +151,62 @@ TEST(MapMerge, RefusesPartsThatAreNotOneMap) {
   EXPECT_NE(refusal({whole, s22}).find("\"shard\" counts differ"), std::string::npos)
       << refusal({whole, s22});
   EXPECT_NE(refusal({}).find("got none"), std::string::npos);
+}
+
+const std::vector<std::string> kSmall2R = {robot("planar_2r.yaml"), "--over=q1,q2", "--task=vx,vy",
+                                           "--grid=3x5", "--range=-1:1,-1:1"};
+
+TEST(MapMerge, RefusesShardsOfAnotherRangeOrGridWhoseRowsTile) {
+  // Review 11b, finding 1: rows [0, 5) of one y range and [5, 10) of another used to merge.
+  const std::vector<std::string> puma = {robot("puma560.yaml"), "--over=q2,q3",
+                                         "--q=0,0,0,0,0.5,0"};
+  const std::vector<std::string> grid10 = with(puma, "--grid=10");
+  const json a = json::parse(map_text(with(with(grid10, "--range=0:1,-1:0"), "--shard=1/2")));
+  const json b = json::parse(map_text(with(with(grid10, "--range=0:1,-3:-2"), "--shard=2/2")));
+  EXPECT_NE(refusal({a, b}).find("(\"range\" differs)"), std::string::npos) << refusal({a, b});
+  // 10 x 10 rows [0, 5) and 10 x 11 rows [5, 11) tile [0, 11) too.
+  const json c = json::parse(map_text(with(with(puma, "--grid=10x10"), "--shard=1/2")));
+  const json d = json::parse(map_text(with(with(puma, "--grid=10x11"), "--shard=2/2")));
+  EXPECT_NE(refusal({c, d}).find("(\"grid\" differs)"), std::string::npos) << refusal({c, d});
+  // The rows' y must be the whole grid's, even where "grid" and "range" agree.
+  auto shard = [&](const std::string& k) { return json::parse(map_text(with(kSmall2R, k))); };
+  const json s12 = shard("--shard=1/2"), s22 = shard("--shard=2/2");
+  EXPECT_EQ(refusal({s12, s22}), "");
+  json moved = s22;
+  moved["y"][0] = 0.75;  // row 2 of [-1, 1] in 5 points is 0
+  EXPECT_NE(refusal({s12, moved}).find("doc2: \"y\" of row 2"), std::string::npos)
+      << refusal({s12, moved});
+}
+
+TEST(MapMerge, DamagedDocumentIsAConfigErrorAndMessagesHaveNoMergePrefix) {
+  auto shard = [&](const std::string& k) { return json::parse(map_text(with(kSmall2R, k))); };
+  const json s12 = shard("--shard=1/2"), s22 = shard("--shard=2/2");
+  json no_tolerance = s22;
+  no_tolerance.erase("tolerance");
+  EXPECT_EQ(damage({s12, no_tolerance}), "doc2: expected the map key \"tolerance\", got none");
+  json wrong_type = s22;
+  wrong_type["rank_max"] = "two";
+  EXPECT_EQ(damage({s12, wrong_type}), "doc2: map key \"rank_max\" has the wrong type");
+  // Parts that do not belong together stay usage errors; main() adds "merge: " once.
+  EXPECT_EQ(damage({s12}), "");
+  EXPECT_EQ(refusal({s12}).rfind("shard 2/2 of the map is missing", 0), 0u) << refusal({s12});
+}
+
+// Review 11a, M5: the picture's line of fixed joints gives each joint its own unit, from the
+// document's "q_units" (read by the helper's reader, src/picture/map_document.cpp).
+TEST(MapDocument, FixedJointsAreLabelledWithTheirOwnUnits) {
+  // cylindrical_rpp: q1 revolute, q2 and q3 prismatic.
+  const std::string cyl =
+      map_text({robot("cylindrical_rpp.yaml"), "--over=q1,q2", "--grid=2", "--q=0,0,0.5"});
+  EXPECT_EQ(json::parse(cyl)["q_units"], json({"rad", "length", "length"}));
+  EXPECT_EQ(moro::picture::fixed_joints_line(moro::picture::parse_map_document(cyl)),
+            "q3 = 0.5 (length)");
+  // stanford_arm with --deg: q3 (the boom) prismatic among revolute joints in degrees.
+  const std::string stanford = map_text(
+      {robot("stanford_arm.yaml"), "--over=q1,q2", "--grid=2", "--deg", "--q=0,0,0.5,10,20,30"});
+  EXPECT_EQ(json::parse(stanford)["q_units"], json({"deg", "deg", "length", "deg", "deg", "deg"}));
+  EXPECT_EQ(moro::picture::fixed_joints_line(moro::picture::parse_map_document(stanford)),
+            "q3 = 0.5 (length), q4 = 10 deg, q5 = 20 deg, q6 = 30 deg");
 }
 
 }  // namespace
