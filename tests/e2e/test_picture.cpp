@@ -108,8 +108,10 @@ struct Png {
   std::vector<std::vector<std::string>> cells;  // [row from the top][column from the left]
 };
 
-// Draws `doc` as a PNG and reads it back with Python: size and the colours at the cell centres.
-Png draw_png(const json& doc, const std::vector<std::string>& extra = {}) {
+// Draws `doc` as a PNG and reads it back with Python: size and the colours at the centres of an
+// nx x ny grid over the plot (default: the document's grid, len(x) x len(y)).
+Png draw_png(const json& doc, const std::vector<std::string>& extra = {}, size_t nx = 0,
+             size_t ny = 0) {
   const std::string dir = fresh_dir();
   const std::string out = dir + "/map.png";
   std::vector<std::string> args{"--output=" + out, "--format=png"};
@@ -119,8 +121,8 @@ Png draw_png(const json& doc, const std::vector<std::string>& extra = {}) {
   EXPECT_EQ(r.err, "");
   const std::string cmd = std::string(MORO_PYTHON3) + " " +
                           quoted(std::string(MORO_SOURCE_DIR) + "/tests/python/png_cells.py") +
-                          " " + quoted(out) + " " + std::to_string(doc["x"].size()) + " " +
-                          std::to_string(doc["y"].size());
+                          " " + quoted(out) + " " + std::to_string(nx ? nx : doc["x"].size()) +
+                          " " + std::to_string(ny ? ny : doc["y"].size());
   FILE* p = popen(cmd.c_str(), "r");
   std::string text;
   char buf[4096];
@@ -170,6 +172,19 @@ TEST(Picture, DescendingAxesPutCellsWhereTheirValuesAre) {
   ASSERT_EQ(png.cells.size(), 3u);
   EXPECT_TRUE(near(png.cells[0][0], kLowest));
   EXPECT_TRUE(near(png.cells[2][2], kHighest));
+}
+
+TEST(Picture, AxesSpanTheRangeWithHalfCellsAtTheBorders) {
+  // x = 0, 1, 2 over a plot of [0, 2]: the cells are [0, 0.5], [0.5, 1.5], [1.5, 2], so the
+  // middle (grey, undefined) cell holds 25%..75% of the width. Sampled at 20 columns (centres
+  // at 2.5%, 7.5%, ...): columns 5..14 (27.5%..72.5%) grey, 4 and 15 not. With whole border
+  // cells beyond the range (the plot [-0.5, 2.5]), columns 5 and 14 would be outer cells.
+  const Png png = draw_png(document(kAxis3, kAxis3, kValues3), {"--size=400x300"}, 20, 3);
+  ASSERT_EQ(png.cells.size(), 3u);
+  ASSERT_EQ(png.cells[1].size(), 20u);
+  for (size_t c = 5; c <= 14; ++c) EXPECT_TRUE(near(png.cells[1][c], kGrey)) << c;
+  EXPECT_FALSE(near(png.cells[1][4], kGrey));
+  EXPECT_FALSE(near(png.cells[1][15], kGrey));
 }
 
 TEST(Picture, ConstantMapIsTheMiddleColour) {
