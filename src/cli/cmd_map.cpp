@@ -28,7 +28,8 @@ namespace {
 // "moro-cli map"): user time, and peak memory of moro-cli (values, indicator, JSON text) plus,
 // for a picture, the helper's reading of the document.
 constexpr double kMicrosecondsPerCell = 5;  // one core, 6 joints
-constexpr double kBytesPerCell = 45;        // JSON or CSV output
+constexpr double kBytesPerCell = 45;        // JSON output
+constexpr double kCsvBytesPerCell = 90;     // CSV: every row repeats x and y
 constexpr double kPictureBytesPerCell = 130;
 
 struct MapOptions : AnalysisOptions {
@@ -412,8 +413,11 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
     // Measured (docs/cli.md, "moro-cli map"): per cell, about kMicrosecondsPerCell of one core
     // for a 6-joint arm and kBytesPerCell of memory at round-trip precision (values, indicator
     // and the JSON text); a picture's helper needs about 2.5 times the JSON text again.
-    const double mb =
-        cells * (kind == OutputKind::Picture ? kPictureBytesPerCell : kBytesPerCell) / 1e6;
+    const double mb = cells *
+                      (kind == OutputKind::Picture ? kPictureBytesPerCell
+                       : kind == OutputKind::Csv   ? kCsvBytesPerCell
+                                                   : kBytesPerCell) /
+                      1e6;
     const double sec = cells * kMicrosecondsPerCell * 1e-6 * s.robot.dof() / 6 / threads;
     note("map: " + number_text(cells) + " cells: expect about " + number_text(std::ceil(mb)) +
          " MB of memory and " + number_text(std::ceil(sec)) + " s on " + std::to_string(threads) +
