@@ -276,10 +276,12 @@ TEST(Picture, SingularSegmentsAreWhiteLinesOnTop) {
   EXPECT_EQ(white_strokes(doc), 0u);
   doc["singular_segments"] = {{0.5, 0, 0.5, 2}, {0, 1.5, 2, 1.5}};
   EXPECT_GE(white_strokes(doc), 2u);  // the legend's sample and the segments' path
-  // In the PNG: a segment along y = 2 (the top row's centres) from x = 0 to 0.6 is white on top
-  // of the heat map at the top left cell's centre, and nowhere near the other centres. (It
-  // crosses neither the middle row nor the middle column, where png_cells.py finds the plot.)
-  doc["singular_segments"] = {{0, 2, 0.6, 2}};
+  // In the PNG: the plot spans [0, 2] x [0, 2] (half cells at the borders), and png_cells.py
+  // probes the centres of its thirds. A segment along y = 5/3 (the top third's centre) from
+  // x = 0 to 0.6 is white on top of the heat map at the top left probe and nowhere near the
+  // others. (It crosses neither the middle row nor the middle column, where png_cells.py finds
+  // the plot.)
+  doc["singular_segments"] = {{0, 5.0 / 3, 0.6, 5.0 / 3}};
   const Png png = draw_png(doc, {}, 3);
   ASSERT_EQ(png.white.size(), 3u);
   for (int r = 0; r < 3; ++r)
