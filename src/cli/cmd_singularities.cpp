@@ -8,10 +8,10 @@
 #include "colour.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
-#include "progress.hpp"
 #include "json_writer.hpp"
 #include "moro/analysis.hpp"
 #include "moro/singularities.hpp"
+#include "progress.hpp"
 #include "table.hpp"
 #include "task_options.hpp"
 #include "thresholds.hpp"
@@ -369,16 +369,7 @@ void add_singularities(CLI::App& app, Registry& registry) {
   sub->add_option("--samples", o->samples, "--search: number of seeded starts")
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "--search: seed of the starts (0 .. 2^64-1)")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            std::uint64_t seed = 0;
-            const auto res = std::from_chars(v.data(), v.data() + v.size(), seed);
-            return res.ec == std::errc() && res.ptr == v.data() + v.size()
-                       ? std::string()
-                       : "expected an integer in 0..18446744073709551615, got '" + v.substr(0, 40) +
-                             "'";
-          },
-          "UINT"))
+      ->check(seed_validator())
       ->capture_default_str();
   sub->add_flag("--fail-if-singular", o->fail_if_singular,
                 "exit 1 if a configuration is singular (with --search: if any family is found)");

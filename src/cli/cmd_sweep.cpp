@@ -196,16 +196,7 @@ void add_sweep(CLI::App& app, Registry& registry) {
              "instead of --samples: K >= 2 points per joint, ends included (K^n configurations)")
           ->check(integer_in(2, 1 << 30, "an integer of at least 2", "K >= 2"));
   sub->add_option("--seed", o->seed, "seed of the samples (0 .. 2^64-1)")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            std::uint64_t seed = 0;
-            const auto res = std::from_chars(v.data(), v.data() + v.size(), seed);
-            return res.ec == std::errc() && res.ptr == v.data() + v.size()
-                       ? std::string()
-                       : "expected an integer in 0..18446744073709551615, got '" + v.substr(0, 40) +
-                             "'";
-          },
-          "UINT"))
+      ->check(seed_validator())
       ->capture_default_str();
   sub->add_option("--thresholds", o->thresholds,
                   "condition thresholds, comma-separated, no repeats: condition_above gives the "

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "colour.hpp"
@@ -89,6 +90,19 @@ Eigen::VectorXd joint_unit(const Robot& robot, bool deg) {
     for (int i = 1; i <= robot.dof(); ++i)
       if (robot.is_revolute(i)) unit(i - 1) = M_PI / 180.0;
   return unit;
+}
+
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& v) {
+        std::uint64_t seed = 0;
+        const auto res = std::from_chars(v.data(), v.data() + v.size(), seed);
+        return res.ec == std::errc() && res.ptr == v.data() + v.size()
+                   ? std::string()
+                   : "expected an integer in 0..18446744073709551615, got '" + v.substr(0, 40) +
+                         "'";
+      },
+      "UINT");
 }
 
 }  // namespace moro::cli

@@ -45,6 +45,8 @@ void add_link_options(CLI::App* sub, CommonOptions& o);
 
 // CLI11 validator: an integer in lo..hi, message "expected `what`, got '...'".
 CLI::Validator integer_in(int lo, int hi, const std::string& what, const std::string& name);
+// CLI11 validator of a seed: an unsigned 64-bit integer (0 .. 2^64-1), nothing else.
+CLI::Validator seed_validator();
 
 // A subcommand: its CLI11 node and what runs when it was chosen.
 struct Command {
