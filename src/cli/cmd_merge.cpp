@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
 #include "map_merge.hpp"
@@ -27,6 +28,7 @@ struct MergeOptions {
   std::string output;
   std::string size = "800x600";
   bool log_scale = false;
+  CLI::Option* size_option = nullptr;
 };
 
 struct Input {
@@ -140,14 +142,11 @@ bool is_json_path(const std::string& path) {
   return ext == ".json";
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("--output: cannot write '" + path + "'");
-}
-
 void run(const MergeOptions& o) {
+  // Picture options without a picture would be ignored: refused before anything is read.
+  if ((o.size_option->count() || o.log_scale) && picture_format(o.output).empty())
+    throw UsageError(std::string(o.log_scale ? "--log" : "--size") +
+                     ": only with a picture --output (.png, .svg or .pdf) of map shards");
   std::vector<Input> inputs;
   std::vector<std::string> files = o.files;
   if (files.empty()) files.push_back("-");
@@ -197,7 +196,7 @@ void run(const MergeOptions& o) {
       parse_picture_size(o.size, p);
       draw_map(text, p);
     } else if (is_json_path(o.output)) {
-      write_file(o.output, text);
+      write_file_atomically(o.output, text);
     } else {
       throw UsageError("--output: expected a .json, .png, .svg or .pdf file or '-', got '" +
                        o.output + "'");
@@ -229,7 +228,8 @@ void add_merge(CLI::App& app, Registry& registry) {
   sub->add_option("--output", o->output,
                   "maps: write the merged map to FILE (.json, or a .png/.svg/.pdf picture) "
                   "instead of stdout");
-  sub->add_option("--size", o->size, "maps, with a picture --output: WxH")->capture_default_str();
+  o->size_option = sub->add_option("--size", o->size, "maps, with a picture --output: WxH")
+                       ->capture_default_str();
   sub->add_flag("--log", o->log_scale, "maps, with a picture --output: log colour scale");
   sub->footer(
       "Every shard of the run must be there exactly once, and all must come from the same\n"

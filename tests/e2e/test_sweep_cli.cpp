@@ -164,6 +164,14 @@ TEST(SweepCli, MergeRefusesShardsThatDoNotBelongTogether) {
   broken.replace(broken.find("\"singular\":"), 11, "\"singular\":\"x\",\"_\":");
   EXPECT_EQ(error_problems(run_cli({"merge"}, s1 + s2 + broken), 4, {"stdin:3", "sketch"}), "");
   EXPECT_EQ(error_problems(run_cli({"merge", "/nonexistent.json"}), 5, {"/nonexistent.json"}), "");
+  // Picture options without a picture output would be ignored: refused before reading.
+  EXPECT_EQ(
+      error_problems(run_cli({"merge", "--log", "/nonexistent.json"}), 2, {"--log", "picture"}),
+      "");
+  EXPECT_EQ(
+      error_problems(run_cli({"merge", "--size=400x300", "--output=m.json", "/nonexistent.json"}),
+                     2, {"--size"}),
+      "");
   EXPECT_EQ(output_of({"merge"}, s2 + s3 + s1),
             output_of({"sweep", k2R, "--samples=50", "--task=vx,vy", "--format=json"}));
 }
