@@ -138,7 +138,8 @@ SweepReport run(const SweepOptions& o) {
   // Notes only once every input is known to be good: an error stays the one line on stderr.
   for (int j = 1; j <= robot.dof(); ++j)
     if (!robot.joint(j).limits)
-      std::cerr << "moro-cli: note: joint " << j << " has no limits; swept over [-pi, pi]\n";
+      std::cerr << "moro-cli: note: sweep: q" << j
+                << " has no limits in the robot file: swept over [-pi, pi]\n";
   const auto progress = terminal_progress("sweeping");
   r.summary = run_sweep(analysis, spec, shard, threads, progress);
   if (progress) progress(1.0);
