@@ -125,7 +125,6 @@ TEST(AnalysisVsKdl, PublishedAndRandomRobots) {
         for (int s = 0; s < 4; ++s) {
           const Eigen::VectorXd q = moro::random_configuration(r, rng);
           analysis.compute(q);
-          const Eigen::MatrixXd& Jt = analysis.Jt();
           const Eigen::MatrixXd Jk = kdl_jacobian(r, q, links, tip);
           // The Jacobian itself, entry by entry.
           const double jscale = std::max(1.0, Jk.cwiseAbs().maxCoeff());

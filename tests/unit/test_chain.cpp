@@ -367,7 +367,9 @@ TEST(Chain, ConventionRoundTrips) {
       EXPECT_EQ(back.joint(i).theta, r.joint(i).theta);
       EXPECT_EQ(back.joint(i).a, i == emptied ? 0.0 : r.joint(i).a);
       EXPECT_EQ(back.joint(i).alpha, i == emptied ? 0.0 : r.joint(i).alpha);
-      if (i != emptied) EXPECT_LE((*back.joint(i).com - *r.joint(i).com).norm(), 1e-15);
+      if (i != emptied) {
+        EXPECT_LE((*back.joint(i).com - *r.joint(i).com).norm(), 1e-15);
+      }
     }
     const DHJoint& e = r.joint(emptied);
     const Eigen::Matrix4d ax =

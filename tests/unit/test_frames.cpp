@@ -67,7 +67,7 @@ TEST(Frames, LocalIsTheToolPoseDerivativeInToolAxes) {
 
 TEST(Frames, PlanarTwoLinkBodyJacobianClosedForm) {
   const Robot robot = arm23();
-  for (const Eigen::Vector2d q : {Eigen::Vector2d(0, M_PI / 2), Eigen::Vector2d(0.3, -1.1)}) {
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(0, M_PI / 2), Eigen::Vector2d(0.3, -1.1)}) {
     // In tool axes (x along link 2): v = [a1 sin q2, 0; a1 cos q2 + a2, a2], w_z = [1, 1].
     Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 2);
     expected << 2 * std::sin(q(1)), 0, 2 * std::cos(q(1)) + 3, 3, 0, 0, 0, 0, 0, 0, 1, 1;

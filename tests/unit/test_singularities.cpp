@@ -111,7 +111,9 @@ TEST(SingularitySearch, FamiliesStableAcrossSeedsAndSampleCounts) {
             file + " seed " + std::to_string(seed) + " samples " + std::to_string(samples);
         const SearchResult r = search(robot, "full", samples, seed);
         expect_well_formed(robot, r, what);
-        if (samples >= 200) EXPECT_EQ(keys(r), reference) << what;
+        if (samples >= 200) {
+          EXPECT_EQ(keys(r), reference) << what;
+        }
       }
   }
 }

@@ -100,8 +100,9 @@ TEST(TolerancePolicy, SameDecisionsAtEveryLengthScale) {
         SCOPED_TRACE(arm.name() + " task " + task_name + " scale " + std::to_string(s));
         ASSERT_EQ(a.rank_max(), unit.rank_max());
         // The tolerance is in length units for any task with linear rows: it scales with s.
-        if (task.rows[0] < 3 || task.size() > 1)
+        if (task.rows[0] < 3 || task.size() > 1) {
           EXPECT_NEAR(a.tolerance() / s, unit.tolerance(), 1e-9 * unit.tolerance());
+        }
         for (size_t i = 0; i < qs.size(); ++i) {
           a.compute(scaled_q(r, qs[i], s));
           EXPECT_EQ(a.rank(), ranks[i]) << "configuration " << i;

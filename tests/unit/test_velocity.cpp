@@ -234,8 +234,9 @@ TEST(VelocityIkNumerics, NoNanForAnyFiniteInput) {
         const moro::VelocityIk ik = moro::velocity_ik(J, Eigen::Vector2d(vs, -vs), o);
         EXPECT_TRUE(no_nan(ik)) << J << "\nv " << vs << " lambda " << lambda;
         // With damping, |qd| <= |v| / (2 lambda): finite whenever that bound is.
-        if (lambda > 0 && std::isfinite(vs / (2 * lambda)))
+        if (lambda > 0 && std::isfinite(vs / (2 * lambda))) {
           EXPECT_TRUE(ik.qd.allFinite()) << J << "\nv " << vs << " lambda " << lambda;
+        }
       }
 }
 
