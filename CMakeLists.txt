@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(MORO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MORO_BUILD_UNIT_TESTS "With MORO_BUILD_TESTS: also the unit tests of the library" ON)
 option(MORO_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(MORO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(MORO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)

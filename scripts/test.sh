@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite twice: an optimised build,
-# then one under AddressSanitizer and UBSan. Usage: scripts/test.sh [--no-sanitize]
+# Installs what is missing, builds, and runs the test suite: the end-to-end tests on an optimised
+# build (the binaries as shipped), then the whole suite, unit and end-to-end, under
+# AddressSanitizer and UBSan. Usage: scripts/test.sh [--no-sanitize]   (whole suite, optimised only)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 jobs=$(nproc)
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The optimised build runs the end-to-end tests (the product binaries as installed); the unit
+# tests run once, in the sanitizer build below, which builds and runs the whole suite. Building
+# them twice would cost CI minutes for no further check of the shipped binary.
+unit=OFF
+[[ "${1:-}" == "--no-sanitize" ]] && unit=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMORO_BUILD_UNIT_TESTS=$unit >/dev/null
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
 scripts/test_install.sh build
@@ -16,7 +22,7 @@ if [[ "${1:-}" != "--no-sanitize" ]]; then
   # -g1: line tables only, enough for sanitizer stack traces (function, file:line); full -g
   # costs a third more compile time on the Eigen-heavy tests (17.6 s vs 11.9 s for one file).
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" \
-    -DMORO_SANITIZE=ON >/dev/null
+    -DMORO_SANITIZE=ON -DMORO_BUILD_UNIT_TESTS=ON >/dev/null
   cmake --build build-asan -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j "$jobs"

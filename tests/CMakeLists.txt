@@ -1,35 +1,39 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB MORO_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(moro_unit_tests ${MORO_UNIT_TESTS})
-target_include_directories(moro_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(moro_unit_tests PRIVATE moro_cli_lib GTest::gtest GTest::gtest_main)
-target_compile_definitions(moro_unit_tests PRIVATE MORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Orocos KDL is the independent oracle of tests/unit/test_analysis_kdl.cpp: required, so that the
-# oracle cannot vanish silently (scripts/install-deps.sh installs liborocos-kdl-dev).
-find_package(orocos_kdl REQUIRED)
-target_include_directories(moro_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(moro_unit_tests PRIVATE ${orocos_kdl_LIBRARIES})
-target_compile_definitions(moro_unit_tests PRIVATE MORO_HAVE_KDL=1)
-# urdfdom reads back what the URDF writer writes (tests/unit/test_robot_writer.cpp); only the
-# tests link it, never moro-cli.
-find_package(urdfdom CONFIG REQUIRED)
-target_include_directories(moro_unit_tests PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(moro_unit_tests PRIVATE ${urdfdom_LIBRARIES})
-# The picture helper's document reader (no cairo in it): the title's fixed joints are tested on
-# documents moro-cli map writes (tests/unit/test_map_merge.cpp). Outside the unity batches: its
-# file-local names would meet the tests'.
-target_sources(moro_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
-                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-target_include_directories(moro_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/picture)
-gtest_discover_tests(moro_unit_tests DISCOVERY_TIMEOUT 60)
-# The test files are compiled in batches (unity build): most of a test file's compile time is
-# gtest's and Eigen's templates, instantiated once per batch instead of once per file. Test
-# code is built at -O1: the code under test keeps the build type's flags.
-set_target_properties(moro_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-target_compile_options(moro_unit_tests PRIVATE -O1)
+# Unit tests of the library (MORO_BUILD_UNIT_TESTS; scripts/test.sh runs them in the sanitizer
+# build only, see there).
+if(MORO_BUILD_UNIT_TESTS)
+  file(GLOB MORO_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+  add_executable(moro_unit_tests ${MORO_UNIT_TESTS})
+  target_include_directories(moro_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(moro_unit_tests PRIVATE moro_cli_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(moro_unit_tests PRIVATE MORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Orocos KDL is the independent oracle of tests/unit/test_analysis_kdl.cpp: required, so that the
+  # oracle cannot vanish silently (scripts/install-deps.sh installs liborocos-kdl-dev).
+  find_package(orocos_kdl REQUIRED)
+  target_include_directories(moro_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(moro_unit_tests PRIVATE ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(moro_unit_tests PRIVATE MORO_HAVE_KDL=1)
+  # urdfdom reads back what the URDF writer writes (tests/unit/test_robot_writer.cpp); only the
+  # tests link it, never moro-cli.
+  find_package(urdfdom CONFIG REQUIRED)
+  target_include_directories(moro_unit_tests PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(moro_unit_tests PRIVATE ${urdfdom_LIBRARIES})
+  # The picture helper's document reader (no cairo in it): the title's fixed joints are tested on
+  # documents moro-cli map writes (tests/unit/test_map_merge.cpp). Outside the unity batches: its
+  # file-local names would meet the tests'.
+  target_sources(moro_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  target_include_directories(moro_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/picture)
+  gtest_discover_tests(moro_unit_tests DISCOVERY_TIMEOUT 60)
+  # The test files are compiled in batches (unity build): most of a test file's compile time is
+  # gtest's and Eigen's templates, instantiated once per batch instead of once per file. Test
+  # code is built at -O1: the code under test keeps the build type's flags.
+  set_target_properties(moro_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+  target_compile_options(moro_unit_tests PRIVATE -O1)
+endif()
 
 # End-to-end tests run the built moro-cli as a user would.
 file(GLOB MORO_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
@@ -44,7 +48,7 @@ if(MORO_E2E_TESTS)
     add_dependencies(moro_e2e_tests moro-cli-urdf)  # found next to moro-cli
   endif()
   gtest_discover_tests(moro_e2e_tests DISCOVERY_TIMEOUT 60)
-  set_target_properties(moro_e2e_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set_target_properties(moro_e2e_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   set_source_files_properties(e2e/run_cli.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_options(moro_e2e_tests PRIVATE -O1)
 endif()
@@ -69,6 +73,6 @@ if(TARGET moro_e2e_tests)
     add_dependencies(moro_e2e_tests moro-cli-map)  # found next to moro-cli
   endif()
 endif()
-if(TARGET moro-cli-map)
+if(TARGET moro-cli-map AND TARGET moro_unit_tests)
   add_dependencies(moro_unit_tests moro-cli-map)  # draw_map runs it (test_picture_options.cpp)
 endif()
