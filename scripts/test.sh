@@ -19,9 +19,10 @@ scripts/test_install.sh build
 
 if [[ "${1:-}" != "--no-sanitize" ]]; then
   # -O1: Eigen at -O0 makes the sanitized suite several times slower for no extra checking.
-  # -g1: line tables only, enough for sanitizer stack traces (function, file:line); full -g
-  # costs a third more compile time on the Eigen-heavy tests (17.6 s vs 11.9 s for one file).
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" \
+  # No -g: sanitizer reports still name the functions (from the symbol table), and the 130 MB
+  # test binaries that line tables make cost CI minutes to write and link. For file:line in a
+  # report, rebuild with CMAKE_CXX_FLAGS_DEBUG="-g1 -O1".
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1" \
     -DMORO_SANITIZE=ON -DMORO_BUILD_UNIT_TESTS=ON >/dev/null
   cmake --build build-asan -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
