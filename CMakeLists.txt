@@ -26,7 +26,6 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(muparser REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -37,7 +36,7 @@ add_library(moro STATIC ${MORO_LIB_SOURCES})
 target_include_directories(moro PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(moro::moro ALIAS moro)
-target_link_libraries(moro PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp muparser::muparser)
+target_link_libraries(moro PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
 target_precompile_headers(moro PRIVATE <Eigen/Dense>)
 
 # The command-line front end, one file per subcommand.
@@ -50,6 +49,7 @@ target_compile_definitions(moro_cli_lib PUBLIC MORO_VERSION="${PROJECT_VERSION}"
 # Every front-end file parses CLI11 and nlohmann_json, a third of its compile time: parsed once
 # (cmd_rank.cpp: 12.5 s -> 8.3 s of CPU at -O3).
 target_precompile_headers(moro_cli_lib PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense>)
+set_target_properties(moro_cli_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
 # Dragonbox (header-only) gives shortest round-trip digits faster than libstdc++'s
 # std::to_chars, with the same text; without it the JSON writer uses std::to_chars.
 find_package(dragonbox QUIET)

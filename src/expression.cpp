@@ -1,5 +1,3 @@
-#include <muParser.h>
-
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -19,8 +17,7 @@ std::string shown(const std::string& text) {
   return text.size() <= 60 ? text : text.substr(0, 57) + "...";
 }
 
-// The documented names (docs/robot-file.md); muparser knows more (_pi, _e, sinh, rint, sum, ...)
-// that must not be accepted silently.
+// The documented names (docs/robot-file.md): constants and functions.
 const char* const kKnownNames[] = {"pi",   "e",    "sqrt",  "sin", "cos", "tan", "asin",
                                    "acos", "atan", "atan2", "abs", "exp", "ln",  "log"};
 
@@ -34,7 +31,7 @@ bool is_digit(char c) {
   return std::isdigit(static_cast<unsigned char>(c)) != 0;
 }
 
-// The names (muparser identifiers: [A-Za-z_][A-Za-z0-9_]*) of `text`, outside number literals
+// The names ([A-Za-z_][A-Za-z0-9_]*) of `text`, outside number literals
 // such as 1e-3 or .5E+2.
 std::vector<std::string> names_in(const std::string& text) {
   std::vector<std::string> names;
@@ -82,10 +79,209 @@ std::string radian_quantity(const std::string& name) {
     return "uses " + name + " (its result is in radians)";
   return "";
 }
+
+// How many comma-separated values `text` holds outside parentheses ("1,2" is two, "atan2(1,2)"
+// one): a setting is one value, and a list option splits at commas before it gets here.
+int top_level_values(const std::string& text) {
+  int depth = 0, values = 1;
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')' && depth > 0) --depth;
+    if (c == ',' && depth == 0) ++values;
+  }
+  return values;
+}
+
+// A fault in the text, at a 1-based column.
+struct ParseError : std::runtime_error {
+  ParseError(size_t col, const std::string& what) : std::runtime_error(what), column(col) {}
+  size_t column;
+};
+
+// Recursive descent over the documented grammar, with muparser's precedence, so that every
+// expression a robot file held keeps its value to the bit:
+//   sum     := product (('+' | '-') product)*     left to right
+//   product := signed (('*' | '/') signed)*       left to right
+//   signed  := ('+' | '-') power | power          a sign binds looser than '^': -2^2 = -4
+//   power   := atom ('^' signed)?                 '^' groups to the right: 2^3^2 = 2^9
+//   atom    := number | pi | e | name '(' sum (',' sum)* ')' | '(' sum ')'
+// Every step is one IEEE operation or one libm call on doubles, in the order written, so the
+// value is the one the same C++ expression gives.
+class Parser {
+ public:
+  explicit Parser(const std::string& text) : s_(text) {}
+
+  double parse() {
+    const double v = sum();
+    skip_spaces();
+    if (i_ < s_.size())
+      fail(s_[i_] == ')' ? "expected an operator or the end, got ')' without '('"
+                         : "expected an operator or the end, got '" + std::string(1, s_[i_]) + "'");
+    return v;
+  }
+
+ private:
+  // Deep enough for any hand-written expression; a guard against stack exhaustion on junk input.
+  static constexpr int kMaxDepth = 100;
+
+  [[noreturn]] void fail(const std::string& what) const { throw ParseError(i_ + 1, what); }
+
+  void skip_spaces() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) ++i_;
+  }
+  bool take(char c) {
+    skip_spaces();
+    if (i_ < s_.size() && s_[i_] == c) {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+
+  double sum() {
+    double v = product();
+    for (;;) {
+      if (take('+'))
+        v = v + product();
+      else if (take('-'))
+        v = v - product();
+      else
+        return v;
+    }
+  }
+
+  double product() {
+    double v = signed_value();
+    for (;;) {
+      if (take('*'))
+        v = v * signed_value();
+      else if (take('/'))
+        v = v / signed_value();
+      else
+        return v;
+    }
+  }
+
+  double signed_value() {
+    skip_spaces();
+    if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) {
+      const bool minus = s_[i_] == '-';
+      ++i_;
+      skip_spaces();
+      // One sign, as muparser: "+-1" and "--1" are typos more often than intent.
+      if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-'))
+        fail("expected a value, got a second sign");
+      const double v = power();
+      return minus ? -v : v;
+    }
+    return power();
+  }
+
+  double power() {
+    const double base = atom();
+    if (!take('^')) return base;
+    Depth guard(*this);
+    return std::pow(base, signed_value());
+  }
+
+  double atom() {
+    skip_spaces();
+    if (i_ >= s_.size()) fail("expected a value, got the end of the expression");
+    const char c = s_[i_];
+    if (c == '(') {
+      ++i_;
+      Depth guard(*this);
+      const double v = sum();
+      if (!take(')'))
+        fail(i_ < s_.size() ? "expected ')', got '" + std::string(1, s_[i_]) + "'"
+                            : "expected ')', got the end of the expression");
+      return v;
+    }
+    if (is_digit(c) || c == '.') return number();
+    if (is_name_start(c)) return named();
+    fail("expected a value, got '" + std::string(1, c) + "'");
+  }
+
+  double number() {
+    // Digits, at most one '.', then an optional exponent: the literal from_chars reads.
+    const size_t b = i_;
+    while (i_ < s_.size() && (is_digit(s_[i_]) || s_[i_] == '.')) ++i_;
+    if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
+      size_t j = i_ + 1;
+      if (j < s_.size() && (s_[j] == '+' || s_[j] == '-')) ++j;
+      if (j < s_.size() && is_digit(s_[j])) {
+        i_ = j;
+        while (i_ < s_.size() && is_digit(s_[i_])) ++i_;
+      }
+    }
+    double v = 0;
+    const auto r = std::from_chars(s_.data() + b, s_.data() + i_, v);
+    if (r.ptr != s_.data() + i_ && r.ec != std::errc::result_out_of_range) {
+      const std::string literal = s_.substr(b, i_ - b);
+      i_ = b;
+      fail("expected a number, got '" + shown(literal) + "'");
+    }
+    if (r.ec == std::errc::result_out_of_range) {
+      // Underflow is a (tiny) number; overflow is caught as a non-finite value by the caller.
+      v = std::strtod(s_.substr(b, i_ - b).c_str(), nullptr);
+    }
+    if (i_ < s_.size() && (is_name_start(s_[i_]) || s_[i_] == '.'))
+      fail("expected an operator after the number, got '" + std::string(1, s_[i_]) + "'");
+    return v;
+  }
+
+  double named() {
+    const size_t b = i_;
+    while (i_ < s_.size() && is_name_char(s_[i_])) ++i_;
+    const std::string name = s_.substr(b, i_ - b);
+    if (name == "pi") return M_PI;
+    if (name == "e") return M_E;
+    if (!take('(')) fail("expected '(' after " + name);
+    Depth guard(*this);
+    std::vector<double> args{sum()};
+    while (take(',')) args.push_back(sum());
+    if (!take(')'))
+      fail(i_ < s_.size() ? "expected ')' or ',', got '" + std::string(1, s_[i_]) + "'"
+                          : "expected ')', got the end of the expression");
+    const size_t want = name == "atan2" ? 2 : 1;
+    if (args.size() != want) {
+      i_ = b;
+      fail(name + " takes " + std::to_string(want) + " argument" + (want == 1 ? "" : "s") +
+           ", got " + std::to_string(args.size()));
+    }
+    const double x = args[0];
+    if (name == "sqrt") return std::sqrt(x);
+    if (name == "sin") return std::sin(x);
+    if (name == "cos") return std::cos(x);
+    if (name == "tan") return std::tan(x);
+    if (name == "asin") return std::asin(x);
+    if (name == "acos") return std::acos(x);
+    if (name == "atan") return std::atan(x);
+    if (name == "atan2") return std::atan2(x, args[1]);
+    if (name == "abs") return std::fabs(x);
+    if (name == "exp") return std::exp(x);
+    if (name == "ln" || name == "log") return std::log(x);
+    i_ = b;  // unreachable for checked names; kept so that a new name cannot go unhandled
+    fail("expected a known function, got '" + name + "'");
+  }
+
+  struct Depth {
+    explicit Depth(Parser& p) : p_(p) {
+      if (++p_.depth_ > kMaxDepth)
+        p_.fail("expected at most " + std::to_string(kMaxDepth) + " nested levels");
+    }
+    ~Depth() { --p_.depth_; }
+    Parser& p_;
+  };
+
+  const std::string& s_;
+  size_t i_ = 0;
+  int depth_ = 0;
+};
 }  // namespace
 
 double evaluate_expression(const std::string& text) {
-  // Plain numbers take the fast, exact path; anything else goes to muparser.
+  // Plain numbers take the fast, exact path; anything else goes to the expression parser.
   double value = 0;
   const char* first = text.data();
   const char* last = text.data() + text.size();
@@ -115,20 +311,15 @@ double evaluate_expression(const std::string& text) {
       throw std::invalid_argument("expected a number or an expression, got '" + shown(text) +
                                   "' (unknown name '" + shown(name) + "'; known: " + known_list() +
                                   ")");
+  const int values = top_level_values(text);
+  if (values > 1)
+    throw std::invalid_argument("expected one number or expression, got '" + shown(text) + "' (" +
+                                std::to_string(values) + " comma-separated values)");
   try {
-    mu::Parser parser;
-    parser.DefineConst("pi", M_PI);
-    parser.DefineConst("e", M_E);
-    parser.SetExpr(text);
-    value = parser.Eval();
-    // muparser evaluates "1,2" as two expressions and returns the last: one value only.
-    if (parser.GetNumResults() != 1)
-      throw std::invalid_argument("expected one number or expression, got '" + shown(text) + "' (" +
-                                  std::to_string(parser.GetNumResults()) +
-                                  " comma-separated values)");
-  } catch (const mu::Parser::exception_type& e) {
-    throw std::invalid_argument("expected a number or an expression, got '" + shown(text) + "' (" +
-                                e.GetMsg() + ")");
+    value = Parser(text).parse();
+  } catch (const ParseError& e) {
+    throw std::invalid_argument("expected a number or an expression, got '" + shown(text) +
+                                "' (column " + std::to_string(e.column) + ": " + e.what() + ")");
   }
   if (!std::isfinite(value))
     throw std::invalid_argument("expected a finite number, got '" + shown(text) +

@@ -15,6 +15,10 @@ if(MORO_BUILD_UNIT_TESTS)
   target_include_directories(moro_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(moro_unit_tests PRIVATE ${orocos_kdl_LIBRARIES})
   target_compile_definitions(moro_unit_tests PRIVATE MORO_HAVE_KDL=1)
+  # muparser, the expression evaluator moro used before its own (src/expression.cpp), is the
+  # oracle of tests/unit/test_expression_corpus.cpp: same values to the bit on a generated corpus.
+  find_package(muparser REQUIRED)
+  target_link_libraries(moro_unit_tests PRIVATE muparser::muparser)
   # urdfdom reads back what the URDF writer writes (tests/unit/test_robot_writer.cpp); only the
   # tests link it, never moro-cli.
   find_package(urdfdom CONFIG REQUIRED)

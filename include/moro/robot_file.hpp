@@ -30,7 +30,7 @@ Robot parse_robot(const std::string& text, const std::string& source,
                   std::vector<std::string>* warnings);
 
 // Evaluates an arithmetic expression such as "pi/2", "-2*pi/3", "0.1+0.05", "sqrt(2)/2"
-// (muparser syntax; pi is M_PI exactly). Names other than the documented ones (pi, e, sqrt, sin,
+// (+ - * / ^, parentheses; docs/robot-file.md gives the grammar; pi is M_PI exactly). Names other than the documented ones (pi, e, sqrt, sin,
 // cos, tan, asin, acos, atan, atan2, abs, exp, ln, log) are rejected. Throws
 // std::invalid_argument "expected a number or an expression, got '...' (reason)".
 double evaluate_expression(const std::string& text);

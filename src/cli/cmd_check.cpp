@@ -28,7 +28,7 @@ struct CheckOptions {
 };
 
 // A ROBOT read: its text and, for a URDF, moro-cli-urdf's JSON; or why it is invalid.
-struct Input {
+struct CheckInput {
   std::string source;  // as findings and errors name it
   std::string text;
   std::string helper_json;  // empty: a YAML DH table
@@ -37,10 +37,10 @@ struct Input {
 
 // Reads every ROBOT (and runs the helper once per URDF) before anything is written, so that a
 // usage error (a link option with a YAML file, an unknown link) leaves stdout empty.
-std::vector<Input> read_inputs(const CheckOptions& o) {
-  std::vector<Input> inputs;
+std::vector<CheckInput> read_inputs(const CheckOptions& o) {
+  std::vector<CheckInput> inputs;
   for (const std::string& path : o.robots) {
-    Input in{path == "-" ? "<stdin>" : path, "", "", nullptr};
+    CheckInput in{path == "-" ? "<stdin>" : path, "", "", nullptr};
     try {
       in.text = read_robot_file(path, in.source);
       if (is_urdf_text(in.text))
@@ -60,7 +60,7 @@ std::vector<Input> read_inputs(const CheckOptions& o) {
 }
 
 // The chain, the joints' lines and the visual meshes, all from the helper's one JSON.
-std::vector<Finding> lint_urdf_input(const Input& in) {
+std::vector<Finding> lint_urdf_input(const CheckInput& in) {
   const Chain chain = chain_from_helper_json(in.helper_json);
   std::vector<int> joint_lines;
   std::vector<MeshRef> meshes;
@@ -123,7 +123,7 @@ void run_check(const CheckOptions& o) {
   const bool json = o.format == "json";
   int warnings = 0, notes = 0, invalid = 0;
   Output sink;
-  for (const Input& in : read_inputs(o)) {
+  for (const CheckInput& in : read_inputs(o)) {
     const std::string& robot = in.source;
     std::vector<Finding> found;
     try {

@@ -90,7 +90,7 @@ std::pair<int, int> parse_grid(const std::string& text) {
   return {one(text.substr(0, x)), one(text.substr(x + 1))};
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
+std::vector<std::string> split_list(const std::string& s, char sep) {
   std::vector<std::string> out;
   size_t b = 0;
   while (true) {
@@ -173,7 +173,7 @@ MapAxis make_axis(Setup& s, int joint0, const std::string* range, int points,
   const auto& limits = s.robot.joint(j).limits;
   ax.unit = u;
   if (range) {
-    const std::vector<std::string> lohi = split(*range, ':');
+    const std::vector<std::string> lohi = split_list(*range, ':');
     if (lohi.size() != 2)
       throw UsageError(
           "--range: expected lo:hi,lo:hi (numbers or expressions such as -pi:pi), got '" + *range +
@@ -222,7 +222,7 @@ Setup setup_map(const MapOptions& o, std::pair<int, int> grid, MapMeasure measur
   s.unit = joint_unit(s.robot, o.common.deg);
   if (n < 2) throw UsageError("--over: expected a robot of at least 2 joints, got 1");
 
-  const std::vector<std::string> over = split(o.over, ',');
+  const std::vector<std::string> over = split_list(o.over, ',');
   if (over.size() != 2)
     throw UsageError("--over: expected two joints qi,qj (q1..q" + std::to_string(n) + "), got '" +
                      o.over.substr(0, 40) + "'");
@@ -233,7 +233,7 @@ Setup setup_map(const MapOptions& o, std::pair<int, int> grid, MapMeasure measur
 
   std::vector<std::string> ranges;
   if (!o.range.empty()) {
-    ranges = split(o.range, ',');
+    ranges = split_list(o.range, ',');
     if (ranges.size() != 2)
       throw UsageError(
           "--range: expected lo:hi,lo:hi (numbers or expressions such as -pi:pi), got '" +
@@ -455,7 +455,7 @@ void run_map(const MapOptions& o, const std::vector<CLI::Option*>& picture_only)
          " grid points are singular but no singular curve was found: isolated singular points "
          "(and curves along the border of the grid) are not drawn");
 
-  const std::vector<std::string> over = split(o.over, ',');
+  const std::vector<std::string> over = split_list(o.over, ',');
   std::string text;
   if (kind == OutputKind::Csv) {
     write_csv(s, rows, o.common.precision, text);

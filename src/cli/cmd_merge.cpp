@@ -31,16 +31,16 @@ struct MergeOptions {
   CLI::Option* size_option = nullptr;
 };
 
-struct Input {
+struct MergeInput {
   nlohmann::json doc;
   std::string source;  // FILE:LINE
 };
 
-void read_documents(std::istream& in, const std::string& name, std::vector<Input>& out) {
+void read_documents(std::istream& in, const std::string& name, std::vector<MergeInput>& out) {
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    Input i{nlohmann::json(), name + ":" + std::to_string(n)};
+    MergeInput i{nlohmann::json(), name + ":" + std::to_string(n)};
     try {
       i.doc = nlohmann::json::parse(line);
     } catch (const nlohmann::json::exception& e) {
@@ -77,9 +77,9 @@ std::string first_difference(const nlohmann::json& a, const nlohmann::json& b) {
   return "";
 }
 
-std::string merge_sweeps(const std::vector<Input>& inputs, const MergeOptions& o) {
+std::string merge_sweeps(const std::vector<MergeInput>& inputs, const MergeOptions& o) {
   std::vector<SweepReport> reports;
-  for (const Input& in : inputs) {
+  for (const MergeInput& in : inputs) {
     try {
       reports.push_back(report_from_document(in.doc));
     } catch (const std::runtime_error& e) {
@@ -147,7 +147,7 @@ void run(const MergeOptions& o) {
   if ((o.size_option->count() || o.log_scale) && picture_format(o.output).empty())
     throw UsageError(std::string(o.log_scale ? "--log" : "--size") +
                      ": only with a picture --output (.png, .svg or .pdf) of map shards");
-  std::vector<Input> inputs;
+  std::vector<MergeInput> inputs;
   std::vector<std::string> files = o.files;
   if (files.empty()) files.push_back("-");
   // A terminal on stdin would wait for typed JSON: refuse, as for the missing --q elsewhere.
@@ -166,7 +166,7 @@ void run(const MergeOptions& o) {
   }
   if (inputs.empty()) throw ConfigError(files.front() + ": no shard outputs to merge (empty)");
   const bool maps = is_map_document(inputs.front().doc);
-  for (const Input& in : inputs) {
+  for (const MergeInput& in : inputs) {
     // Neither kind: not a shard at all (exit 4, like a line that is not JSON); the other kind:
     // shards that do not belong together (exit 2, like another seed).
     if (!is_map_document(in.doc) && !is_sweep_document(in.doc))
@@ -181,7 +181,7 @@ void run(const MergeOptions& o) {
   if (maps) {
     std::vector<nlohmann::json> docs;
     std::vector<std::string> sources;
-    for (const Input& in : inputs) {
+    for (const MergeInput& in : inputs) {
       docs.push_back(in.doc);
       sources.push_back(in.source);
     }

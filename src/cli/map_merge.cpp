@@ -16,95 +16,95 @@ bool is_map_document(const nlohmann::json& doc) {
 
 namespace {
 
-using nlohmann::json;
+using Json = nlohmann::json;
 
-enum class Kind { String, Integer, Number, Strings, Integers, Numbers, NumberRows };
+enum class FieldKind { String, Integer, Number, Strings, Integers, Numbers, NumberRows };
 
 // The keys of a map document in the order `map` writes them (cmd_map.cpp write_document), so
 // that the merge prints the same text as one process. "y", "values" and "singular_segments" are
 // concatenated over the shards; the others must agree.
 struct Key {
   const char* name;
-  Kind kind;
+  FieldKind kind;
   bool optional;
 };
 constexpr Key kKeys[] = {
-    {"robot", Kind::String, false},      {"dof", Kind::Integer, false},
-    {"over", Kind::Strings, false},      {"joints", Kind::Integers, false},
-    {"names", Kind::Strings, false},     {"units", Kind::Strings, false},
-    {"grid", Kind::Integers, false},     {"range", Kind::NumberRows, false},
-    {"x", Kind::Numbers, false},         {"y", Kind::Numbers, false},
-    {"measure", Kind::String, false},    {"task", Kind::Strings, false},
-    {"target", Kind::String, false},     {"link", Kind::Integer, true},
-    {"point", Kind::Numbers, true},      {"frame", Kind::String, false},
-    {"q", Kind::Numbers, false},         {"q_units", Kind::Strings, false},
-    {"rank_max", Kind::Integer, false},  {"tolerance", Kind::Number, false},
-    {"values", Kind::NumberRows, false}, {"singular_segments", Kind::NumberRows, false},
+    {"robot", FieldKind::String, false},      {"dof", FieldKind::Integer, false},
+    {"over", FieldKind::Strings, false},      {"joints", FieldKind::Integers, false},
+    {"names", FieldKind::Strings, false},     {"units", FieldKind::Strings, false},
+    {"grid", FieldKind::Integers, false},     {"range", FieldKind::NumberRows, false},
+    {"x", FieldKind::Numbers, false},         {"y", FieldKind::Numbers, false},
+    {"measure", FieldKind::String, false},    {"task", FieldKind::Strings, false},
+    {"target", FieldKind::String, false},     {"link", FieldKind::Integer, true},
+    {"point", FieldKind::Numbers, true},      {"frame", FieldKind::String, false},
+    {"q", FieldKind::Numbers, false},         {"q_units", FieldKind::Strings, false},
+    {"rank_max", FieldKind::Integer, false},  {"tolerance", FieldKind::Number, false},
+    {"values", FieldKind::NumberRows, false}, {"singular_segments", FieldKind::NumberRows, false},
 };
 
 bool concatenated(const std::string& k) {
   return k == "y" || k == "values" || k == "singular_segments";
 }
 
-double number_of(const json& v) {
+double map_number(const Json& v) {
   return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
 }
 
-bool kind_ok(const json& v, Kind kind) {
+bool kind_ok(const Json& v, FieldKind kind) {
   auto all = [&](auto pred) { return v.is_array() && std::all_of(v.begin(), v.end(), pred); };
-  auto number = [](const json& e) { return e.is_number() || e.is_null(); };
+  auto number = [](const Json& e) { return e.is_number() || e.is_null(); };
   switch (kind) {
-    case Kind::String:
+    case FieldKind::String:
       return v.is_string();
-    case Kind::Integer:
+    case FieldKind::Integer:
       return v.is_number_integer();
-    case Kind::Number:
+    case FieldKind::Number:
       return number(v);
-    case Kind::Strings:
-      return all([](const json& e) { return e.is_string(); });
-    case Kind::Integers:
-      return all([](const json& e) { return e.is_number_integer(); });
-    case Kind::Numbers:
+    case FieldKind::Strings:
+      return all([](const Json& e) { return e.is_string(); });
+    case FieldKind::Integers:
+      return all([](const Json& e) { return e.is_number_integer(); });
+    case FieldKind::Numbers:
       return all(number);
-    case Kind::NumberRows:
-      return all([&](const json& row) {
+    case FieldKind::NumberRows:
+      return all([&](const Json& row) {
         return row.is_array() && std::all_of(row.begin(), row.end(), number);
       });
   }
   return false;
 }
 
-void write_value(JsonWriter& w, const json& v, Kind kind) {
+void write_value(JsonWriter& w, const Json& v, FieldKind kind) {
   switch (kind) {
-    case Kind::String:
+    case FieldKind::String:
       w.value(v.get<std::string>());
       return;
-    case Kind::Integer:
+    case FieldKind::Integer:
       w.value(v.get<long>());
       return;
-    case Kind::Number:
-      w.value(number_of(v));
+    case FieldKind::Number:
+      w.value(map_number(v));
       return;
-    case Kind::Strings:
+    case FieldKind::Strings:
       w.begin_array();
-      for (const json& e : v) w.value(e.get<std::string>());
+      for (const Json& e : v) w.value(e.get<std::string>());
       w.end_array();
       return;
-    case Kind::Integers:
+    case FieldKind::Integers:
       w.begin_array();
-      for (const json& e : v) w.value(e.get<long>());
+      for (const Json& e : v) w.value(e.get<long>());
       w.end_array();
       return;
-    case Kind::Numbers:
+    case FieldKind::Numbers:
       w.begin_array();
-      for (const json& e : v) w.value(number_of(e));
+      for (const Json& e : v) w.value(map_number(e));
       w.end_array();
       return;
-    case Kind::NumberRows:
+    case FieldKind::NumberRows:
       w.begin_array();
-      for (const json& row : v) {
+      for (const Json& row : v) {
         w.begin_array();
-        for (const json& e : row) w.value(number_of(e));
+        for (const Json& e : row) w.value(map_number(e));
         w.end_array();
       }
       w.end_array();
@@ -113,19 +113,19 @@ void write_value(JsonWriter& w, const json& v, Kind kind) {
 }
 
 struct Part {
-  const json* doc;
+  const Json* doc;
   std::string source;
   long long begin = 0, end = 0, k = 1, n = 1;
 };
 
 }  // namespace
 
-std::string merge_maps(const std::vector<json>& docs, const std::vector<std::string>& sources,
+std::string merge_maps(const std::vector<Json>& docs, const std::vector<std::string>& sources,
                        int precision) {
   if (docs.empty()) throw UsageError("expected map documents, got none");
   std::vector<Part> parts;
   for (size_t d = 0; d < docs.size(); ++d) {
-    const json& doc = docs[d];
+    const Json& doc = docs[d];
     const std::string src = d < sources.size() ? sources[d] : "document " + std::to_string(d + 1);
     if (!is_map_document(doc)) throw UsageError(src + ": expected a map document, got another");
     for (const Key& k : kKeys) {
@@ -147,7 +147,7 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
     if (doc["values"].size() != doc["y"].size())
       throw ConfigError(src + ": expected one \"values\" row per \"y\", got " +
                         std::to_string(doc["values"].size()) + " and " + std::to_string(rows));
-    for (const json& row : doc["values"])
+    for (const Json& row : doc["values"])
       if (row.size() != doc["x"].size())
         throw ConfigError(src + ": expected \"values\" rows of " + std::to_string(doc["x"].size()) +
                           " (one per \"x\"), got " + std::to_string(row.size()));
@@ -155,7 +155,7 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
     if (sharded != doc.contains("rows"))
       throw ConfigError(src + ": expected \"shard\" and \"rows\" together, got one of them");
     if (sharded) {
-      const json& r = doc["rows"];
+      const Json& r = doc["rows"];
       if (!doc["shard"].is_string() || !r.is_array() || r.size() != 2 ||
           !r[0].is_number_integer() || !r[1].is_number_integer())
         throw ConfigError(src + ": expected \"shard\": \"K/N\" and \"rows\": [begin, end]");
@@ -227,16 +227,16 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
   }
   // The rows must be the whole grid's y axis ("grid" and "range" agree already): each value
   // within half a cell of its row's, whatever --precision the shards were written with.
-  const json& grid = (*first.doc)["grid"];
-  const json& range = (*first.doc)["range"][1];
-  const MapAxis y_axis{0, number_of(range[0]), number_of(range[1]), grid[1].get<int>()};
+  const Json& grid = (*first.doc)["grid"];
+  const Json& range = (*first.doc)["range"][1];
+  const MapAxis y_axis{0, map_number(range[0]), map_number(range[1]), grid[1].get<int>()};
   if (total != y_axis.points)
     throw UsageError(first.source + ": expected " + std::to_string(y_axis.points) +
                      " rows (\"grid\"), got " + std::to_string(total));
   const double half = 0.5 * std::abs(y_axis.hi - y_axis.lo) / (y_axis.points - 1);
   for (const Part* p : order)
     for (long long i = p->begin; i < p->end; ++i) {
-      const double y = number_of((*p->doc)["y"][static_cast<size_t>(i - p->begin)]);
+      const double y = map_number((*p->doc)["y"][static_cast<size_t>(i - p->begin)]);
       if (!(std::abs(y - y_axis.given(static_cast<int>(i))) <= half))
         throw UsageError(p->source + ": \"y\" of row " + std::to_string(i) + " is " +
                          std::to_string(y) + ", not the grid's " +
@@ -256,12 +256,12 @@ std::string merge_maps(const std::vector<json>& docs, const std::vector<std::str
     }
     w.begin_array();
     for (const Part* p : order)
-      for (const json& e : (*p->doc)[k.name]) {
-        if (k.kind == Kind::Numbers) {
-          w.value(number_of(e));
+      for (const Json& e : (*p->doc)[k.name]) {
+        if (k.kind == FieldKind::Numbers) {
+          w.value(map_number(e));
         } else {
           w.begin_array();
-          for (const json& v : e) w.value(number_of(v));
+          for (const Json& v : e) w.value(map_number(v));
           w.end_array();
         }
       }

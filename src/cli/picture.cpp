@@ -11,7 +11,7 @@
 namespace moro::cli {
 
 namespace {
-constexpr const char* kHelper = "moro-cli-map";
+constexpr const char* kMapHelper = "moro-cli-map";
 constexpr int kHelperBadArguments = 2;  // src/picture/main.cpp
 
 // "800" of "800x600"; -1 unless all digits (at most 5) in 100..10000.
@@ -51,10 +51,10 @@ void draw_map(const std::string& map_json, const PictureOptions& o) {
     throw UsageError("--output: expected a .png, .svg or .pdf file for a picture, got '" + o.path +
                      "'");
   std::string searched;
-  const std::string helper = find_helper(kHelper, &searched);
+  const std::string helper = find_helper(kMapHelper, &searched);
   if (helper.empty())
     throw std::runtime_error(std::string("cannot write ") + o.path + ": pictures need the helper " +
-                             kHelper + " (not found in " + searched +
+                             kMapHelper + " (not found in " + searched +
                              "): build with cairo (libcairo2-dev)");
   std::vector<std::string> args{
       "--output=" + o.path, "--format=" + format,
@@ -69,7 +69,7 @@ void draw_map(const std::string& map_json, const PictureOptions& o) {
       break;
     }
   if (message.empty())
-    message = kHelper + std::string(" failed (exit status ") + std::to_string(run.exit_code) +
+    message = kMapHelper + std::string(" failed (exit status ") + std::to_string(run.exit_code) +
               ") without a message";
   if (run.exit_code == kHelperBadArguments) throw UsageError(message);
   // The helper's "cannot write PATH: why" already names the file.

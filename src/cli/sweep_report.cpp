@@ -13,7 +13,7 @@
 namespace moro::cli {
 
 namespace {
-using nlohmann::json;
+using Json = nlohmann::json;
 
 constexpr double kLevels[] = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
 constexpr const char* kLevelKeys[] = {"0.01", "0.05", "0.25", "0.5", "0.75", "0.95", "0.99"};
@@ -34,7 +34,7 @@ std::optional<std::pair<long long, long long>> last_tenth(const SweepReport& r) 
 }
 
 // Why condition is infinite at every configuration, when it is; empty otherwise.
-std::string condition_note(const json& spec) {
+std::string condition_note(const Json& spec) {
   const size_t m = spec.at("task").size(), n = spec.at("revolute").size();
   const int rank_max = spec.at("rank_max").get<int>();
   if (static_cast<size_t>(rank_max) >= std::min(m, n)) return "";
@@ -54,7 +54,7 @@ std::string key_text(double v) {
 Eigen::VectorXd shown_q(const SweepReport& r, long long index) {
   Eigen::VectorXd q = r.q_of.at(index);
   if (r.spec.at("deg").get<bool>()) {
-    const json& rev = r.spec.at("revolute");
+    const Json& rev = r.spec.at("revolute");
     for (Eigen::Index j = 0; j < q.size(); ++j)
       if (rev.at(static_cast<size_t>(j)).get<bool>()) q(j) *= 180.0 / M_PI;
   }
@@ -92,45 +92,45 @@ std::vector<std::uint64_t> delta_encode(const std::vector<std::uint64_t>& sorted
   return out;
 }
 
-json extreme_json(const SweepExtreme& e, const SweepReport& r) {
+Json extreme_json(const SweepExtreme& e, const SweepReport& r) {
   if (e.index < 0) return nullptr;
-  json q = json::array();
+  Json q = Json::array();
   const Eigen::VectorXd& v = r.q_of.at(e.index);
   for (Eigen::Index j = 0; j < v.size(); ++j) q.push_back(v(j));
   return {
-      {"value", std::isinf(e.value) ? json(nullptr) : json(e.value)}, {"index", e.index}, {"q", q}};
+      {"value", std::isinf(e.value) ? Json(nullptr) : Json(e.value)}, {"index", e.index}, {"q", q}};
 }
 
 // Everything merge needs, at full precision whatever --precision is.
-json sketch_json(const SweepReport& r) {
+Json sketch_json(const SweepReport& r) {
   const SweepSummary& s = r.summary;
-  json measures = json::object();
+  Json measures = Json::object();
   for (int m = 0; m < kSweepMeasures; ++m) {
     const MeasureSummary& ms = s.measures[m];
-    json bins = json::array();
+    Json bins = Json::array();
     for (const auto& [k, c] : ms.sketch.sorted()) {
       bins.push_back(k);
       bins.push_back(c);
     }
-    json exact = json::array();
-    for (double v : ms.exact) exact.push_back(std::isinf(v) ? json(nullptr) : json(v));
+    Json exact = Json::array();
+    for (double v : ms.exact) exact.push_back(std::isinf(v) ? Json(nullptr) : Json(v));
     measures[sweep_measure_name(m)] = {{"count", ms.count},
                                        {"exact", exact},
                                        {"bins", bins},
                                        {"min", extreme_json(ms.min, r)},
                                        {"max", extreme_json(ms.max, r)}};
   }
-  json out = {{"version", 1},           {"spec", r.spec},   {"count", s.count},
+  Json out = {{"version", 1},           {"spec", r.spec},   {"count", s.count},
               {"singular", s.singular}, {"above", s.above}, {"exact_mode", s.exact_mode},
               {"measures", measures}};
   if (s.workspace) {
     const bool any = s.count > 0;
-    out["workspace"] = {{"min", any ? json{s.lo(0), s.lo(1), s.lo(2)} : json(nullptr)},
-                        {"max", any ? json{s.hi(0), s.hi(1), s.hi(2)} : json(nullptr)},
+    out["workspace"] = {{"min", any ? Json{s.lo(0), s.lo(1), s.lo(2)} : Json(nullptr)},
+                        {"max", any ? Json{s.hi(0), s.hi(1), s.hi(2)} : Json(nullptr)},
                         {"voxel", s.voxel},
                         {"origin", {s.origin(0), s.origin(1), s.origin(2)}},
                         {"voxel_deltas", delta_encode(s.sorted_voxels())}};
-    json first = json::array();
+    Json first = Json::array();
     for (std::uint64_t key : s.sorted_voxels()) first.push_back(s.voxels.at(key));
     out["workspace"]["voxel_first"] = first;
   }
@@ -144,135 +144,135 @@ std::string where(const std::string& path) {
   return "\"" + path + "\"";
 }
 
-[[noreturn]] void bad(const std::string& path, const std::string& expected, const json& got) {
+[[noreturn]] void bad_field(const std::string& path, const std::string& expected, const Json& got) {
   std::string text = got.dump();
   if (text.size() > 40) text = text.substr(0, 40) + "...";
   throw std::runtime_error(where(path) + ": expected " + expected + ", got " + text);
 }
 
-const json& field(const json& obj, const std::string& path, const char* key) {
-  if (!obj.is_object()) bad(path, "an object", obj);
+const Json& field(const Json& obj, const std::string& path, const char* key) {
+  if (!obj.is_object()) bad_field(path, "an object", obj);
   const auto it = obj.find(key);
   if (it == obj.end())
     throw std::runtime_error(where(path) + ": expected a key \"" + key + "\", got none");
   return *it;
 }
 
-std::uint64_t unsigned_of(const json& j, const std::string& path,
+std::uint64_t unsigned_of(const Json& j, const std::string& path,
                           std::uint64_t hi = std::numeric_limits<std::uint64_t>::max()) {
   if (!j.is_number_unsigned() || j.get<std::uint64_t>() > hi)
-    bad(path, "an integer in 0.." + std::to_string(hi), j);
+    bad_field(path, "an integer in 0.." + std::to_string(hi), j);
   return j.get<std::uint64_t>();
 }
 
-long long integer_of(const json& j, const std::string& path, long long lo, long long hi) {
+long long integer_of(const Json& j, const std::string& path, long long lo, long long hi) {
   bool ok = false;
   if (j.is_number_unsigned())
     ok = j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) && lo <= j.get<long long>();
   else if (j.is_number_integer())
     ok = j.get<long long>() >= lo && j.get<long long>() <= hi;
-  if (!ok) bad(path, "an integer in " + std::to_string(lo) + ".." + std::to_string(hi), j);
+  if (!ok) bad_field(path, "an integer in " + std::to_string(lo) + ".." + std::to_string(hi), j);
   return j.get<long long>();
 }
 
-double number_of(const json& j, const std::string& path) {
-  if (!j.is_number()) bad(path, "a number", j);
+double number_of(const Json& j, const std::string& path) {
+  if (!j.is_number()) bad_field(path, "a number", j);
   return j.get<double>();
 }
 
 // A non-negative value, or null for infinity (how the sketch writes an infinite condition).
-double value_of(const json& j, const std::string& path) {
+double value_of(const Json& j, const std::string& path) {
   if (j.is_null()) return INFINITY;
-  if (!j.is_number() || !(j.get<double>() >= 0)) bad(path, "a number >= 0 or null", j);
+  if (!j.is_number() || !(j.get<double>() >= 0)) bad_field(path, "a number >= 0 or null", j);
   return j.get<double>();
 }
 
-bool bool_of(const json& j, const std::string& path) {
-  if (!j.is_boolean()) bad(path, "true or false", j);
+bool bool_of(const Json& j, const std::string& path) {
+  if (!j.is_boolean()) bad_field(path, "true or false", j);
   return j.get<bool>();
 }
 
-void string_at(const json& obj, const std::string& path, const char* key) {
-  if (!field(obj, path, key).is_string()) bad(path + "." + key, "a string", obj.at(key));
+void string_at(const Json& obj, const std::string& path, const char* key) {
+  if (!field(obj, path, key).is_string()) bad_field(path + "." + key, "a string", obj.at(key));
 }
 
-const json& array_of(const json& j, const std::string& path, size_t size = 0) {
+const Json& array_of(const Json& j, const std::string& path, size_t size = 0) {
   if (!j.is_array() || (size && j.size() != size))
-    bad(path, size ? "an array of " + std::to_string(size) : std::string("an array"), j);
+    bad_field(path, size ? "an array of " + std::to_string(size) : std::string("an array"), j);
   return j;
 }
 
-Eigen::Vector3d point_of(const json& j, const std::string& path) {
+Eigen::Vector3d point_of(const Json& j, const std::string& path) {
   array_of(j, path, 3);
   Eigen::Vector3d p;
   for (int c = 0; c < 3; ++c) p(c) = number_of(j[c], path + "[" + std::to_string(c) + "]");
-  if (!p.allFinite()) bad(path, "finite numbers", j);
+  if (!p.allFinite()) bad_field(path, "finite numbers", j);
   return p;
 }
 
 // Every key sweep_json and sweep_table read, with its type, and the counts consistent.
-void check_spec(const json& spec) {
+void check_spec(const Json& spec) {
   const std::string s = "sketch.spec";
   for (const char* key : {"robot", "target_text", "frame", "tolerance_source"})
     string_at(spec, s, key);
-  const json& task = array_of(field(spec, s, "task"), s + ".task");
-  for (const json& t : task)
-    if (!t.is_string()) bad(s + ".task", "an array of strings", task);
-  const json& target = field(spec, s, "target");
+  const Json& task = array_of(field(spec, s, "task"), s + ".task");
+  for (const Json& t : task)
+    if (!t.is_string()) bad_field(s + ".task", "an array of strings", task);
+  const Json& target = field(spec, s, "target");
   string_at(target, s + ".target", "target");
   if (target.contains("link")) {
     integer_of(target.at("link"), s + ".target.link", 0, 1 << 20);
     point_of(field(target, s + ".target", "point"), s + ".target.point");
   }
-  const json& revolute = array_of(field(spec, s, "revolute"), s + ".revolute");
-  if (revolute.empty()) bad(s + ".revolute", "one entry per joint", revolute);
+  const Json& revolute = array_of(field(spec, s, "revolute"), s + ".revolute");
+  if (revolute.empty()) bad_field(s + ".revolute", "one entry per joint", revolute);
   for (size_t j = 0; j < revolute.size(); ++j)
     bool_of(revolute[j], s + ".revolute[" + std::to_string(j) + "]");
   integer_of(field(spec, s, "rank_max"), s + ".rank_max", 0, 6);
   if (!(number_of(field(spec, s, "tolerance"), s + ".tolerance") >= 0))
-    bad(s + ".tolerance", "a number >= 0", spec.at("tolerance"));
+    bad_field(s + ".tolerance", "a number >= 0", spec.at("tolerance"));
   unsigned_of(field(spec, s, "seed"), s + ".seed");
   const long long total =
       integer_of(field(spec, s, "configurations"), s + ".configurations", 1, 1LL << 62);
-  const json& samples = field(spec, s, "samples");
-  const json& grid = field(spec, s, "grid");
+  const Json& samples = field(spec, s, "samples");
+  const Json& grid = field(spec, s, "grid");
   if (grid.is_null()) {
     if (integer_of(samples, s + ".samples", 1, 1LL << 62) != total)
-      bad(s + ".samples", "the configurations, " + std::to_string(total), samples);
+      bad_field(s + ".samples", "the configurations, " + std::to_string(total), samples);
   } else {
     const long long k = integer_of(grid, s + ".grid", 2, 1 << 30);
-    if (!samples.is_null()) bad(s + ".samples", "null with a grid", samples);
+    if (!samples.is_null()) bad_field(s + ".samples", "null with a grid", samples);
     long long c = 1;  // grid^joints, stopping once beyond total (c <= 2^62 / k: no overflow)
     for (size_t j = 0; j < revolute.size() && c <= total; ++j)
       c = c > total / k ? total + 1 : c * k;
-    if (c != total) bad(s + ".configurations", "grid^joints", spec.at("configurations"));
+    if (c != total) bad_field(s + ".configurations", "grid^joints", spec.at("configurations"));
   }
-  const json& thresholds = array_of(field(spec, s, "thresholds"), s + ".thresholds");
-  for (const json& t : thresholds)
+  const Json& thresholds = array_of(field(spec, s, "thresholds"), s + ".thresholds");
+  for (const Json& t : thresholds)
     if (!t.is_number() || !(t.get<double>() > 0) || !std::isfinite(t.get<double>()))
-      bad(s + ".thresholds", "positive numbers", thresholds);
+      bad_field(s + ".thresholds", "positive numbers", thresholds);
   for (size_t a = 0; a < thresholds.size(); ++a)
     for (size_t b = 0; b < a; ++b)
       if (thresholds[a].get<double>() == thresholds[b].get<double>())
-        bad(s + ".thresholds", "no repeats", thresholds);
+        bad_field(s + ".thresholds", "no repeats", thresholds);
   integer_of(field(spec, s, "exact_limit"), s + ".exact_limit", 0, kMaxExactLimit);
   bool_of(field(spec, s, "workspace"), s + ".workspace");
-  const json& voxel = field(spec, s, "voxel");
+  const Json& voxel = field(spec, s, "voxel");
   if (!voxel.is_null() && !(number_of(voxel, s + ".voxel") > 0))
-    bad(s + ".voxel", "a positive length or null", voxel);
+    bad_field(s + ".voxel", "a positive length or null", voxel);
   bool_of(field(spec, s, "deg"), s + ".deg");
 }
 
-SweepExtreme read_extreme(const json& j, const std::string& path, long long begin, long long end,
+SweepExtreme read_extreme(const Json& j, const std::string& path, long long begin, long long end,
                           size_t dof, std::map<long long, Eigen::VectorXd>& q_of) {
   SweepExtreme e;
   if (j.is_null()) return e;
   e.value = value_of(field(j, path, "value"), path + ".value");
   e.index = integer_of(field(j, path, "index"), path + ".index", begin, end - 1);
-  const json& q = array_of(field(j, path, "q"), path + ".q", dof);
+  const Json& q = array_of(field(j, path, "q"), path + ".q", dof);
   Eigen::VectorXd v(static_cast<Eigen::Index>(dof));
   for (size_t i = 0; i < dof; ++i) v(static_cast<Eigen::Index>(i)) = number_of(q[i], path + ".q");
-  if (!v.allFinite()) bad(path + ".q", "finite numbers", q);
+  if (!v.allFinite()) bad_field(path + ".q", "finite numbers", q);
   const auto [it, inserted] = q_of.emplace(e.index, v);
   if (!inserted && it->second != v)
     throw std::runtime_error(where(path + ".q") + ": sample " + std::to_string(e.index) +
@@ -281,19 +281,19 @@ SweepExtreme read_extreme(const json& j, const std::string& path, long long begi
 }
 }  // namespace
 
-bool is_sweep_document(const json& doc) {
+bool is_sweep_document(const Json& doc) {
   return doc.is_object() && doc.contains("count") && doc.contains("quantiles");
 }
 
 std::string sweep_json(const SweepReport& r, int p) {
-  const json& spec = r.spec;
+  const Json& spec = r.spec;
   const SweepSummary& s = r.summary;
   std::string out;
   JsonWriter w(out, p);
   w.begin_object();
   w.key("robot").value(spec.at("robot").get<std::string>());
   w.key("task").strings(spec.at("task").get<std::vector<std::string>>());
-  const json& target = spec.at("target");
+  const Json& target = spec.at("target");
   w.key("target").value(target.at("target").get<std::string>());
   if (target.contains("link")) {
     const std::vector<double> pt = target.at("point").get<std::vector<double>>();
@@ -366,7 +366,7 @@ std::string sweep_json(const SweepReport& r, int p) {
 }
 
 std::string sweep_table(const SweepReport& r, int p) {
-  const json& spec = r.spec;
+  const Json& spec = r.spec;
   const SweepSummary& s = r.summary;
   const auto num = [&](double v) { return table_number(v, p); };
   const auto percent = [&](std::uint64_t part) {
@@ -460,20 +460,20 @@ std::string sweep_table(const SweepReport& r, int p) {
   return out;
 }
 
-SweepReport report_from_document(const json& doc) {
+SweepReport report_from_document(const Json& doc) {
   if (!doc.contains("sketch"))
     throw std::runtime_error(
         "a sweep summary without \"sketch\": only shard outputs (sweep --shard=K/N "
         "--format=json) can be merged");
   try {
-    const json& k = doc.at("sketch");
+    const Json& k = doc.at("sketch");
     if (unsigned_of(field(k, "sketch", "version"), "sketch.version") != 1)
       throw std::runtime_error("sketch version " + k.at("version").dump() + ", expected 1");
     SweepReport r;
     r.spec = field(k, "sketch", "spec");
     check_spec(r.spec);
-    const json& shard = field(doc, "document", "shard");
-    if (!shard.is_string()) bad("shard", "K/N", shard);
+    const Json& shard = field(doc, "document", "shard");
+    if (!shard.is_string()) bad_field("shard", "K/N", shard);
     try {
       r.shard = parse_shard(shard.get<std::string>());
     } catch (const std::invalid_argument& e) {
@@ -486,46 +486,47 @@ SweepReport report_from_document(const json& doc) {
     SweepSummary& s = r.summary;
     s.exact_mode = bool_of(field(k, "sketch", "exact_mode"), "sketch.exact_mode");
     if (s.exact_mode != (total <= r.spec.at("exact_limit").get<long long>()))
-      bad("sketch.exact_mode",
-          std::string(s.exact_mode ? "false" : "true") + " for " + std::to_string(total) +
-              " configurations and that exact_limit",
-          k.at("exact_mode"));
+      bad_field("sketch.exact_mode",
+                std::string(s.exact_mode ? "false" : "true") + " for " + std::to_string(total) +
+                    " configurations and that exact_limit",
+                k.at("exact_mode"));
     s.count = unsigned_of(field(k, "sketch", "count"), "sketch.count");
     if (s.count != static_cast<std::uint64_t>(end - begin))
-      bad("sketch.count",
-          std::to_string(end - begin) + " (shard " + r.shard->text() + " of " +
-              std::to_string(total) + " configurations)",
-          k.at("count"));
+      bad_field("sketch.count",
+                std::to_string(end - begin) + " (shard " + r.shard->text() + " of " +
+                    std::to_string(total) + " configurations)",
+                k.at("count"));
     s.singular = unsigned_of(field(k, "sketch", "singular"), "sketch.singular", s.count);
-    const json& above = array_of(field(k, "sketch", "above"), "sketch.above");
+    const Json& above = array_of(field(k, "sketch", "above"), "sketch.above");
     if (above.size() != thresholds)
-      bad("sketch.above", "one count per threshold (" + std::to_string(thresholds) + ")", above);
-    for (const json& a : above) s.above.push_back(unsigned_of(a, "sketch.above", s.count));
-    const json& measures = field(k, "sketch", "measures");
+      bad_field("sketch.above", "one count per threshold (" + std::to_string(thresholds) + ")",
+                above);
+    for (const Json& a : above) s.above.push_back(unsigned_of(a, "sketch.above", s.count));
+    const Json& measures = field(k, "sketch", "measures");
     const bool has_sigma_min = r.spec.at("rank_max").get<int>() > 0;
     for (int m = 0; m < kSweepMeasures; ++m) {
       const std::string path = std::string("sketch.measures.") + sweep_measure_name(m);
-      const json& j = field(measures, "sketch.measures", sweep_measure_name(m));
+      const Json& j = field(measures, "sketch.measures", sweep_measure_name(m));
       MeasureSummary& ms = s.measures[m];
       ms.sketch = LogHistogram(m == static_cast<int>(SweepMeasure::Rank));
       const std::uint64_t want =
           m == static_cast<int>(SweepMeasure::SigmaMin) && !has_sigma_min ? 0 : s.count;
       ms.count = unsigned_of(field(j, path, "count"), path + ".count");
-      if (ms.count != want) bad(path + ".count", std::to_string(want), j.at("count"));
-      const json& exact = array_of(field(j, path, "exact"), path + ".exact");
-      const json& bins = array_of(field(j, path, "bins"), path + ".bins");
+      if (ms.count != want) bad_field(path + ".count", std::to_string(want), j.at("count"));
+      const Json& exact = array_of(field(j, path, "exact"), path + ".exact");
+      const Json& bins = array_of(field(j, path, "bins"), path + ".bins");
       if (exact.size() != (s.exact_mode ? ms.count : 0))
-        bad(path + ".exact", std::to_string(s.exact_mode ? ms.count : 0) + " values", exact);
-      for (const json& v : exact) ms.exact.push_back(value_of(v, path + ".exact"));
-      if (bins.size() % 2) bad(path + ".bins", "pairs of bin key and count", bins);
+        bad_field(path + ".exact", std::to_string(s.exact_mode ? ms.count : 0) + " values", exact);
+      for (const Json& v : exact) ms.exact.push_back(value_of(v, path + ".exact"));
+      if (bins.size() % 2) bad_field(path + ".bins", "pairs of bin key and count", bins);
       std::uint64_t binned = 0;
       long long previous = std::numeric_limits<long long>::min();
       for (size_t i = 0; i < bins.size(); i += 2) {
         const long long key = integer_of(bins[i], path + ".bins", INT32_MIN, INT32_MAX);
-        if (key <= previous) bad(path + ".bins", "increasing bin keys", bins[i]);
+        if (key <= previous) bad_field(path + ".bins", "increasing bin keys", bins[i]);
         previous = key;
         const std::uint64_t c = unsigned_of(bins[i + 1], path + ".bins", s.count);
-        if (c == 0) bad(path + ".bins", "positive bin counts", bins[i + 1]);
+        if (c == 0) bad_field(path + ".bins", "positive bin counts", bins[i + 1]);
         binned += c;  // at most count per bin and 2^32 bins: cannot wrap
         ms.sketch.set(static_cast<int>(key), c);
       }
@@ -536,10 +537,10 @@ SweepReport report_from_document(const json& doc) {
       ms.min = read_extreme(field(j, path, "min"), path + ".min", begin, end, dof, r.q_of);
       ms.max = read_extreme(field(j, path, "max"), path + ".max", begin, end, dof, r.q_of);
       if ((ms.min.index < 0) != (ms.count == 0) || (ms.max.index < 0) != (ms.count == 0))
-        bad(path + ".min", ms.count ? "the extremes of the values" : "null (no values)",
-            j.at("min"));
+        bad_field(path + ".min", ms.count ? "the extremes of the values" : "null (no values)",
+                  j.at("min"));
       if (ms.count && !(ms.min.value <= ms.max.value))
-        bad(path + ".max", "at least min", j.at("max"));
+        bad_field(path + ".max", "at least min", j.at("max"));
     }
     const bool workspace = r.spec.at("workspace").get<bool>();
     if (k.contains("workspace") != workspace)
@@ -549,39 +550,40 @@ SweepReport report_from_document(const json& doc) {
           ", got " + (workspace ? "none" : "one"));
     if (workspace) {
       const std::string path = "sketch.workspace";
-      const json& ws = k.at("workspace");
+      const Json& ws = k.at("workspace");
       s.workspace = true;
       s.voxel = number_of(field(ws, path, "voxel"), path + ".voxel");
-      const json& spec_voxel = r.spec.at("voxel");
+      const Json& spec_voxel = r.spec.at("voxel");
       if (!(s.voxel > 0) || !std::isfinite(s.voxel) ||
           (!spec_voxel.is_null() && s.voxel != spec_voxel.get<double>()))
-        bad(path + ".voxel", "the spec's positive voxel edge", ws.at("voxel"));
+        bad_field(path + ".voxel", "the spec's positive voxel edge", ws.at("voxel"));
       s.origin = point_of(field(ws, path, "origin"), path + ".origin");
-      const json& lo = field(ws, path, "min");
-      const json& hi = field(ws, path, "max");
+      const Json& lo = field(ws, path, "min");
+      const Json& hi = field(ws, path, "max");
       if (s.count == 0) {
-        if (!lo.is_null() || !hi.is_null()) bad(path + ".min", "null (no samples)", lo);
+        if (!lo.is_null() || !hi.is_null()) bad_field(path + ".min", "null (no samples)", lo);
       } else {
         s.lo = point_of(lo, path + ".min");
         s.hi = point_of(hi, path + ".max");
-        if (!(s.lo.array() <= s.hi.array()).all()) bad(path + ".max", "at least min", hi);
+        if (!(s.lo.array() <= s.hi.array()).all()) bad_field(path + ".max", "at least min", hi);
       }
-      const json& deltas = array_of(field(ws, path, "voxel_deltas"), path + ".voxel_deltas");
+      const Json& deltas = array_of(field(ws, path, "voxel_deltas"), path + ".voxel_deltas");
       if (deltas.size() > s.count || (s.count > 0 && deltas.empty()))
-        bad(path + ".voxel_deltas",
-            "1 to " + std::to_string(s.count) + " voxels (one per sample at most)", deltas);
-      const json& first =
+        bad_field(path + ".voxel_deltas",
+                  "1 to " + std::to_string(s.count) + " voxels (one per sample at most)", deltas);
+      const Json& first =
           array_of(field(ws, path, "voxel_first"), path + ".voxel_first", deltas.size());
-      if (first.size() != deltas.size()) bad(path + ".voxel_first", "one index per voxel", first);
+      if (first.size() != deltas.size())
+        bad_field(path + ".voxel_first", "one index per voxel", first);
       std::uint64_t key = 0;
       for (size_t i = 0; i < deltas.size(); ++i) {
         const std::uint64_t d = unsigned_of(deltas[i], path + ".voxel_deltas", (1ULL << 63) - key);
-        if (i > 0 && d == 0) bad(path + ".voxel_deltas", "increasing voxel keys", deltas[i]);
+        if (i > 0 && d == 0) bad_field(path + ".voxel_deltas", "increasing voxel keys", deltas[i]);
         s.voxels.emplace(key += d, integer_of(first[i], path + ".voxel_first", begin, end - 1));
       }
     }
     return r;
-  } catch (const json::exception& e) {
+  } catch (const Json::exception& e) {
     // Only from a check above missing a case; nlohmann's text starts with its own tag.
     const std::string what = e.what();
     throw std::runtime_error("a malformed \"sketch\": " + what.substr(what.find(']') + 1));

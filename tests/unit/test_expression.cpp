@@ -138,6 +138,61 @@ TEST(Expression, DegreeContextRejectsRadianQuantities) {
   EXPECT_EQ(message("_pi", "--deg").rfind("expected a number or an expression, got '_pi'", 0), 0u);
 }
 
+// The parser's own messages: what was expected, what was found, and the 1-based column.
+TEST(Expression, SyntaxErrorsNameTheColumn) {
+  auto message = [](const std::string& text) {
+    try {
+      evaluate_expression(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("sin(1"),
+            "expected a number or an expression, got 'sin(1' (column 6: "
+            "expected ')', got the end of the expression)");
+  EXPECT_EQ(message("1+*2"),
+            "expected a number or an expression, got '1+*2' (column 3: expected a value, got '*')");
+  EXPECT_EQ(message("(1+2"),
+            "expected a number or an expression, got '(1+2' (column 5: "
+            "expected ')', got the end of the expression)");
+  EXPECT_EQ(message("1+2)"),
+            "expected a number or an expression, got '1+2)' (column 4: "
+            "expected an operator or the end, got ')' without '(')");
+  EXPECT_EQ(message("2pi"),
+            "expected a number or an expression, got '2pi' (column 2: "
+            "expected an operator after the number, got 'p')");
+  EXPECT_EQ(message("1.2.3"),
+            "expected a number or an expression, got '1.2.3' (column 1: "
+            "expected a number, got '1.2.3')");
+  EXPECT_EQ(message("2*--1"),
+            "expected a number or an expression, got '2*--1' (column 4: "
+            "expected a value, got a second sign)");
+  EXPECT_EQ(message("atan2(1)"),
+            "expected a number or an expression, got 'atan2(1)' (column 1: "
+            "atan2 takes 2 arguments, got 1)");
+  EXPECT_EQ(message("2 * sqrt(4, 1)"),
+            "expected a number or an expression, got '2 * sqrt(4, "
+            "1)' (column 5: sqrt takes 1 argument, got 2)");
+  EXPECT_EQ(message("cos 1"),
+            "expected a number or an expression, got 'cos 1' (column 5: "
+            "expected '(' after cos)");
+  EXPECT_EQ(message("1 ^"),
+            "expected a number or an expression, got '1 ^' (column 4: expected "
+            "a value, got the end of the expression)");
+  EXPECT_EQ(message("1 < 2"),
+            "expected a number or an expression, got '1 < 2' (column 3: "
+            "expected an operator or the end, got '<')");
+  // Deep nesting is an error, not a stack overflow.
+  const std::string deep = std::string(150, '(') + "1" + std::string(150, ')');
+  EXPECT_NE(message(deep).find("expected at most 100 nested levels"), std::string::npos);
+  EXPECT_EQ(evaluate_expression(std::string(90, '(') + "1" + std::string(90, ')')), 1.0);
+  EXPECT_NE(message(std::string(5000, '-') + "1").find("a second sign"), std::string::npos);
+  std::string powers = "1";
+  for (int k = 0; k < 200; ++k) powers += "^1";
+  EXPECT_NE(message(powers).find("nested levels"), std::string::npos);
+}
+
 }  // namespace
 
 }  // namespace unity_test_expression
