@@ -36,7 +36,28 @@ add_library(moro STATIC ${MORO_LIB_SOURCES})
 target_include_directories(moro PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(moro::moro ALIAS moro)
-target_link_libraries(moro PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
+# moro-cli is linked statically (MORO_STATIC_CLI): a dynamically linked moro-cli spends most of a
+# one-configuration call in the dynamic loader (docs/performance.md, start-up). Debian ships
+# yaml-cpp's archive next to its shared library; the build links the archive, and the installed
+# package config still names yaml-cpp for library users.
+option(MORO_STATIC_CLI "Link moro-cli statically (libstdc++, yaml-cpp, libc)" ON)
+if(MORO_STATIC_CLI AND MORO_SANITIZE)
+  set(MORO_STATIC_CLI OFF)  # the sanitizer runtimes are shared libraries
+endif()
+set(MORO_YAML_CPP yaml-cpp)
+if(MORO_STATIC_CLI)
+  find_library(MORO_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+  if(NOT MORO_YAML_CPP_ARCHIVE)
+    message(FATAL_ERROR "MORO_STATIC_CLI: libyaml-cpp.a not found (libyaml-cpp-dev ships it); "
+                        "configure with -DMORO_STATIC_CLI=OFF for a dynamically linked moro-cli")
+  endif()
+  add_library(moro_yaml_cpp_archive STATIC IMPORTED)
+  set_target_properties(moro_yaml_cpp_archive PROPERTIES
+    IMPORTED_LOCATION ${MORO_YAML_CPP_ARCHIVE}
+    INTERFACE_INCLUDE_DIRECTORIES "$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>")
+  set(MORO_YAML_CPP $<BUILD_INTERFACE:moro_yaml_cpp_archive> $<INSTALL_INTERFACE:yaml-cpp>)
+endif()
+target_link_libraries(moro PUBLIC Eigen3::Eigen Threads::Threads PRIVATE ${MORO_YAML_CPP})
 target_precompile_headers(moro PRIVATE <Eigen/Dense>)
 
 # The command-line front end, one file per subcommand.
@@ -60,6 +81,15 @@ endif()
 
 add_executable(moro-cli src/cli/main.cpp)
 target_link_libraries(moro-cli PRIVATE moro_cli_lib)
+if(MORO_STATIC_CLI)
+  # -static-pie, not -static: a -static link leaves out the .eh_frame_hdr search table, and the
+  # first exception thrown (CLI11's --help and --version, every error) then sorts the unwind
+  # tables of the whole binary: 23 million instructions, several milliseconds (callgrind).
+  target_compile_options(moro PRIVATE -fPIE)
+  target_compile_options(moro_cli_lib PRIVATE -fPIE)
+  target_compile_options(moro-cli PRIVATE -fPIE)
+  target_link_options(moro-cli PRIVATE -static-pie)
+endif()
 
 # URDF input: a helper executable run by moro-cli only for a URDF robot file, so that moro-cli
 # itself never links urdfdom, TinyXML or console_bridge (shared-only in Debian; moro-cli is to be

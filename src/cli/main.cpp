@@ -7,6 +7,7 @@
 #include <exception>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"
@@ -129,24 +130,38 @@ int main(int argc, char** argv) {
       "Exit status: 0 ok, 1 a requested check failed, 2 usage error, 3 invalid robot file,\n"
       "4 invalid configuration, 5 I/O or internal error.");
   Registry registry;
-  add_fk(app, registry);
-  add_jacobian(app, registry);
-  add_point_jacobian(app, registry);
-  add_jacobian_dot(app, registry);
-  add_rank(app, registry);
-  add_nullspace(app, registry);
-  add_velocity(app, registry);
-  add_velocity_ik(app, registry);
-  add_singularities(app, registry);
-  add_map(app, registry);
-  add_sweep(app, registry);
-  add_merge(app, registry);
-  add_convert(app, registry);
-  add_check(app, registry);
-  add_diff(app, registry);
-  add_completion(app, registry);
+  using Add = void (*)(CLI::App&, Registry&);
+  static const std::pair<const char*, Add> kSubcommands[] = {
+      {"fk", add_fk},
+      {"jacobian", add_jacobian},
+      {"point-jacobian", add_point_jacobian},
+      {"jacobian-dot", add_jacobian_dot},
+      {"rank", add_rank},
+      {"nullspace", add_nullspace},
+      {"velocity", add_velocity},
+      {"velocity-ik", add_velocity_ik},
+      {"singularities", add_singularities},
+      {"map", add_map},
+      {"sweep", add_sweep},
+      {"merge", add_merge},
+      {"convert", add_convert},
+      {"check", add_check},
+      {"diff", add_diff},
+      {"completion", add_completion},
+  };
+  // Setting up every subcommand's options is a third of a one-configuration call (CLI11 builds
+  // each option's names, validators and help text): when argv[1] names a subcommand, only that
+  // one is built. Anything else (--help, --version, a typo, completion, which lists every
+  // option) builds them all, so listings and suggestions see every subcommand.
+  const std::string first = argc >= 2 ? argv[1] : "";
+  Add only = nullptr;
+  for (const auto& [name, add] : kSubcommands)
+    if (first == name && first != "completion") only = add;
+  if (only)
+    only(app, registry);
+  else
+    for (const auto& entry : kSubcommands) entry.second(app, registry);
 
-  // Usage errors name the subcommand: "moro-cli: error: rank: --tol: ...".
   const Command* chosen = nullptr;
   if (argc >= 2)
     for (const Command& c : registry)
