@@ -55,6 +55,162 @@ void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt) {
   for (int r = 0; r < task.size(); ++r) Jt.row(r) = J.row(task.rows[static_cast<size_t>(r)]);
 }
 
+namespace {
+
+// Diagonalises the D x D column-major work matrix w by two-sided Jacobi rotations, the
+// floating-point operations of Eigen 3.4's JacobiSVD::compute (step 2) and of the helpers it calls
+// (real_2x2_jacobi_svd, JacobiRotation::makeJacobi, apply_rotation_in_the_plane) in their order,
+// so that the diagonal is bit-identical. Without FMA contraction (the build's x86-64 baseline)
+// Eigen's vectorised rotation gives the same bits as this scalar one.
+template <int D>
+void jacobi_diagonalise(double* w) {
+  auto W = [w](int r, int c) -> double& { return w[c * D + r]; };
+  const double precision = 2 * std::numeric_limits<double>::epsilon();
+  const double consider_as_zero = (std::numeric_limits<double>::min)();
+  double max_diag = 0;
+  for (int i = 0; i < D; ++i) max_diag = std::max(max_diag, std::abs(W(i, i)));
+  bool finished = false;
+  while (!finished) {
+    finished = true;
+    for (int p = 1; p < D; ++p) {
+      for (int q = 0; q < p; ++q) {
+        const double threshold = std::max(consider_as_zero, precision * max_diag);
+        if (!(std::abs(W(p, q)) > threshold || std::abs(W(q, p)) > threshold)) continue;
+        finished = false;
+        // real_2x2_jacobi_svd: a rotation making the 2x2 block symmetric, then makeJacobi.
+        double m00 = W(p, p), m01 = W(p, q), m10 = W(q, p), m11 = W(q, q);
+        double c1, s1;
+        const double t = m00 + m11, d = m10 - m01;
+        if (std::abs(d) < consider_as_zero) {
+          s1 = 0;
+          c1 = 1;
+        } else {
+          const double u = t / d;
+          const double tmp = std::sqrt(1.0 + u * u);
+          s1 = 1.0 / tmp;
+          c1 = u / tmp;
+        }
+        if (!(c1 == 1 && s1 == 0)) {
+          const double x0 = m00, y0 = m10, x1 = m01, y1 = m11;
+          m00 = c1 * x0 + s1 * y0;
+          m10 = -s1 * x0 + c1 * y0;
+          m01 = c1 * x1 + s1 * y1;
+          m11 = -s1 * x1 + c1 * y1;
+        }
+        double cr, sr;
+        const double deno = 2 * std::abs(m01);
+        if (deno < consider_as_zero) {
+          cr = 1;
+          sr = 0;
+        } else {
+          const double tau = (m00 - m11) / deno;
+          const double wt = std::sqrt(tau * tau + 1.0);
+          const double tt = tau > 0 ? 1.0 / (tau + wt) : 1.0 / (tau - wt);
+          const double sign_t = tt > 0 ? 1.0 : -1.0;
+          const double n = 1.0 / std::sqrt(tt * tt + 1.0);
+          sr = -sign_t * (m01 / std::abs(m01)) * std::abs(tt) * n;
+          cr = n;
+        }
+        // j_left = rot1 * j_right^T; applied to rows p, q.
+        const double cl = c1 * cr - s1 * -sr;
+        const double sl = c1 * -sr + s1 * cr;
+        if (!(cl == 1 && sl == 0))
+          for (int i = 0; i < D; ++i) {
+            const double x = W(p, i), y = W(q, i);
+            W(p, i) = cl * x + sl * y;
+            W(q, i) = -sl * x + cl * y;
+          }
+        // j_right on columns p, q (Eigen applies its transpose in the plane).
+        const double c = cr, s = -sr;
+        if (!(c == 1 && s == 0))
+          for (int i = 0; i < D; ++i) {
+            const double x = W(i, p), y = W(i, q);
+            W(i, p) = c * x + s * y;
+            W(i, q) = -s * x + c * y;
+          }
+        max_diag = std::max(max_diag, std::max(std::abs(W(p, p)), std::abs(W(q, q))));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+SingularValueSolver::SingularValueSolver(Eigen::Index rows, Eigen::Index cols)
+    : scaled_(std::max(rows, cols), std::min(rows, cols)),
+      qr_(std::max(rows, cols), std::min(rows, cols)),
+      fallback_(rows, cols),
+      values_(std::min(rows, cols)) {}
+
+const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  const Eigen::Index rows = A.rows(), cols = A.cols(), k = std::min(rows, cols);
+  double scale = 0;
+  bool finite = true;
+  for (Eigen::Index c = 0; c < cols; ++c)
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      const double a = std::abs(A(r, c));
+      finite = finite && std::isfinite(a);
+      scale = std::max(scale, a);
+    }
+  if (k > 6 || !finite) {
+    fallback_.compute(A, 0);
+    values_ = fallback_.singularValues();
+    return values_;
+  }
+  if (scale == 0) scale = 1;
+  double w[36];
+  const int D = static_cast<int>(k);
+  if (rows == cols) {
+    for (int c = 0; c < D; ++c)
+      for (int r = 0; r < D; ++r) w[c * D + r] = A(r, c) / scale;
+  } else {
+    // JacobiSVD's R-SVD step: the column-pivoting QR of the longer side, then the triangle of R
+    // (its transpose when A is wide).
+    if (rows > cols)
+      scaled_ = A / scale;
+    else
+      scaled_ = A.transpose() / scale;
+    qr_.compute(scaled_);
+    const Eigen::MatrixXd& R = qr_.matrixQR();
+    for (int c = 0; c < D; ++c)
+      for (int r = 0; r < D; ++r) {
+        const bool upper = r <= c;
+        w[c * D + r] = rows > cols ? (upper ? R(r, c) : 0.0) : (r >= c ? R(c, r) : 0.0);
+      }
+  }
+  switch (D) {
+    case 2:
+      jacobi_diagonalise<2>(w);
+      break;
+    case 3:
+      jacobi_diagonalise<3>(w);
+      break;
+    case 4:
+      jacobi_diagonalise<4>(w);
+      break;
+    case 5:
+      jacobi_diagonalise<5>(w);
+      break;
+    case 6:
+      jacobi_diagonalise<6>(w);
+      break;
+    default:
+      break;
+  }
+  values_.resize(k);
+  for (int i = 0; i < D; ++i) values_(i) = std::abs(w[i * D + i]);
+  values_ *= scale;
+  // Selection sort, the first of equal maxima first, stopping at the zeros (as JacobiSVD).
+  for (int i = 0; i < D; ++i) {
+    int pos = i;
+    for (int j = i + 1; j < D; ++j)
+      if (values_(j) > values_(pos)) pos = j;
+    if (values_(pos) == 0) break;
+    if (pos != i) std::swap(values_(i), values_(pos));
+  }
+  return values_;
+}
+
 void analyse_rank(const Eigen::VectorXd& sv, int m, int n, std::optional<double> tol, int rank_max,
                   RankInfo& info) {
   info.singular_values = sv;

@@ -25,13 +25,15 @@ Evaluator::Evaluator(const Robot& robot, const SingularityOptions& opts, int ran
 }
 
 const Eigen::MatrixXd& Evaluator::task_J(const Eigen::VectorXd& q) {
-  analysis_.compute(q, TaskAnalysis::Needs::Values);
+  // The matrix alone: the Gauss-Newton steps difference it, no SVD of it is needed.
+  analysis_.compute(q, TaskAnalysis::Needs::Matrix);
   Jd_ = analysis_.decision_matrix();
   return Jd_;
 }
 
 const Eigen::VectorXd& Evaluator::sigmas(const Eigen::VectorXd& q) {
-  analysis_.compute(q, TaskAnalysis::Needs::Values);
+  // The decision values alone: where units mix, those of Jt itself are not needed here.
+  analysis_.compute(q, TaskAnalysis::Needs::DecisionValues);
   return analysis_.decision_values();
 }
 

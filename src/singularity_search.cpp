@@ -6,6 +6,7 @@
 #include <map>
 #include <utility>
 
+#include "moro/parallel.hpp"
 #include "moro/singularities.hpp"
 #include "singularity_detail.hpp"
 
@@ -436,31 +437,84 @@ SearchResult search_singularities(const Robot& robot, const SearchOptions& opts)
   Groups groups(&key_order);
   Groups lower(&key_order);
   Meets lower_meets(&key_order);
+  // The starts are independent: run them in parallel chunks, each on its own evaluator and on a
+  // budget of its own, then merge them in start order against the shared budget. A start whose
+  // spending crosses the limit may have seen the budget run out part-way (families_near checks
+  // it), so from there on starts run again in order on the shared budget, as with one thread.
   std::mt19937_64 starts(opts.seed);
+  std::vector<Eigen::VectorXd> start_q;
+  start_q.reserve(static_cast<size_t>(std::max(opts.samples, 0)));
+  for (int s = 0; s < opts.samples; ++s) start_q.push_back(random_configuration(robot, starts));
+  struct StartResult {
+    bool converged = false;
+    Landing p;
+    std::vector<Landing> near;  // landings families_near added to the groups, in order
+    std::vector<Key> meets;
+    double spent = 0;
+  };
+  auto run_start = [&](Evaluator& e, int s, Budget& b, StartResult& r) {
+    const double before = b.used;
+    r.p.q = start_q[static_cast<size_t>(s)];
+    project_scaled(e, r.p.q, k, all, b);
+    r.converged = on_singular_set(e, r.p.q, k);
+    if (r.converged) {
+      classify(e, r.p, stream(opts.seed, 1, static_cast<std::uint64_t>(s)), b);
+      if (r.p.rank != k) {
+        Groups near(&key_order);
+        r.meets = families_near(e, r.p, k, near, opts.seed, static_cast<std::uint64_t>(s), b);
+        // families_near appends in call order; its landings are replayed in that order below.
+        for (const Key& nk : r.meets)
+          for (Landing& l : near[nk]) r.near.push_back(std::move(l));
+      }
+    }
+    r.spent = b.used - before;
+  };
+  auto merge_start = [&](StartResult& r) {
+    if (!r.converged) return;
+    ++out.converged;
+    if (r.p.rank == k) {
+      groups[{r.p.rank, r.p.depends_on}].push_back(std::move(r.p));
+      return;
+    }
+    for (Landing& l : r.near) groups[{l.rank, l.depends_on}].push_back(std::move(l));
+    // The rank drops further here: where families meet, unless no family of rank k is near.
+    const Key key{r.p.rank, r.p.depends_on};
+    if (r.meets.empty()) {
+      groups[key].push_back(std::move(r.p));
+    } else {
+      lower[key].push_back(std::move(r.p));
+      add_meets(lower_meets, key, r.meets);
+    }
+  };
+  const int threads = opts.threads > 0 ? opts.threads : default_threads();
+  std::vector<StartResult> results(static_cast<size_t>(std::max(opts.samples, 0)));
+  if (threads > 1 && opts.samples > 1) {
+    std::vector<Evaluator> evs(static_cast<size_t>(threads), ev);
+    parallel_chunks(opts.samples, 4, threads, [&](int worker, long long b, long long e) {
+      for (long long s = b; s < e; ++s) {
+        Budget own;
+        own.n = budget.n;
+        own.limit = budget.limit;
+        run_start(evs[static_cast<size_t>(worker)], static_cast<int>(s), own,
+                  results[static_cast<size_t>(s)]);
+      }
+    });
+  }
+  bool in_order = threads <= 1 || opts.samples <= 1;
   for (int s = 0; s < opts.samples; ++s) {
     if (budget.exhausted()) break;
     ++out.started;
     if (opts.progress && s % 8 == 0) opts.progress(static_cast<double>(s) / opts.samples);
-    Landing p;
-    p.q = random_configuration(robot, starts);
-    project_scaled(ev, p.q, k, all, budget);
-    if (!on_singular_set(ev, p.q, k)) continue;
-    ++out.converged;
-    classify(ev, p, stream(opts.seed, 1, static_cast<std::uint64_t>(s)), budget);
-    if (p.rank == k) {
-      groups[{p.rank, p.depends_on}].push_back(std::move(p));
-      continue;
-    }
-    // The rank drops further here: where families meet, unless no family of rank k is near.
-    const std::vector<Key> meets =
-        families_near(ev, p, k, groups, opts.seed, static_cast<std::uint64_t>(s), budget);
-    const Key key{p.rank, p.depends_on};
-    if (meets.empty()) {
-      groups[key].push_back(std::move(p));
+    StartResult& r = results[static_cast<size_t>(s)];
+    // Spends are whole numbers of Jacobians, so the sums are exact whatever their grouping.
+    if (!in_order && budget.used + r.spent >= budget.limit) in_order = true;
+    if (in_order) {
+      r = StartResult();
+      run_start(ev, s, budget, r);
     } else {
-      lower[key].push_back(std::move(p));
-      add_meets(lower_meets, key, meets);
+      budget.used += r.spent;
     }
+    merge_start(r);
   }
   out.budget_exhausted = budget.exhausted();
   absorb_near_crossings(ev, groups, budget);

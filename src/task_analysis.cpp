@@ -110,7 +110,9 @@ TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, Jacobia
       Jt_(task_.size(), robot.dof()),
       Jd_(task_.size(), robot.dof()),
       svd_(task_.size(), robot.dof(), Eigen::ComputeFullU | Eigen::ComputeFullV),
-      svd_plain_(task_.size(), robot.dof(), Eigen::ComputeFullU | Eigen::ComputeFullV) {
+      svd_plain_(task_.size(), robot.dof(), Eigen::ComputeFullU | Eigen::ComputeFullV),
+      plain_values_(task_.size(), robot.dof()),
+      scaled_values_(task_.size(), robot.dof()) {
   check_task(task_);
   if (!target_.is_tool && (target_.link < 1 || target_.link > robot_.dof()))
     throw std::invalid_argument("expected a link in 1.." + std::to_string(robot_.dof()) + ", got " +
@@ -129,13 +131,13 @@ TaskAnalysis::TaskAnalysis(const Robot& robot, Task task, Target target, Jacobia
   rank_max_.seed = seed;
   rank_max_.relative_tolerance = policy_.relative;
   const int cap = std::min(m(), n());
-  Eigen::JacobiSVD<Eigen::MatrixXd> values(m(), n());
+  SingularValueSolver values(m(), n());
   for (const Jacobian& J : Js) {
     if (rank_max_.rank_max >= cap) break;
     task_jacobian(J, task_, Jt_);
-    values.compute(d_default.asDiagonal() * Jt_ * c_default.asDiagonal(), 0);
+    Jd_.noalias() = d_default.asDiagonal() * Jt_ * c_default.asDiagonal();
     rank_max_.rank_max =
-        std::max(rank_max_.rank_max, count_above(values.singularValues(), default_tol));
+        std::max(rank_max_.rank_max, count_above(values.compute(Jd_), default_tol));
     ++rank_max_.evaluated;
   }
   if (rank_max_override >= 0) rank_max_.rank_max = std::min(rank_max_override, cap);
@@ -165,15 +167,26 @@ void TaskAnalysis::compute_from(const Jacobian& J, Needs needs) {
   have_q_ = false;
   task_jacobian(J_, task_, Jt_);
   have_vectors_ = needs == Needs::Vectors;
-  const int options = have_vectors_ ? Eigen::ComputeFullU | Eigen::ComputeFullV : 0;
-  svd_plain_.compute(Jt_, options);
-  have_scaled_ = vectors_scaled_ = false;
-  const Eigen::VectorXd& sv = svd_plain_.singularValues();
+  have_plain_ = have_scaled_ = vectors_scaled_ = false;
+  if (scaled_) Jd_.noalias() = row_scale_.asDiagonal() * Jt_ * col_scale_.asDiagonal();
+  if (needs == Needs::Matrix) return;
+  if (needs == Needs::DecisionValues && scaled_) {
+    scaled_values_.compute(Jd_);
+    have_scaled_ = true;
+    rank_ = count_above(scaled_values_.values(), tolerance_);
+    return;
+  }
+  // Values only: the JacobiSVD-identical solver (no U, V, no heap); with vectors, JacobiSVD.
+  if (have_vectors_)
+    svd_plain_.compute(Jt_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  else
+    plain_values_.compute(Jt_);
+  have_plain_ = true;
+  const Eigen::VectorXd& sv = singular_values();
   if (!scaled_) {
     rank_ = count_above(sv, tolerance_);
     return;
   }
-  Jd_.noalias() = row_scale_.asDiagonal() * Jt_ * col_scale_.asDiagonal();
   // sigma_i(D Jt C) lies in [sigma_i(Jt) / (|D^-1| |C^-1|), sigma_i(Jt) |D| |C|]: where every
   // sigma of Jt is clearly above or below the tolerance by that margin, the decision on D Jt C
   // is known without its SVD (the common case; the SVD of Jt is needed for its values anyway).
@@ -189,14 +202,19 @@ void TaskAnalysis::compute_from(const Jacobian& J, Needs needs) {
     rank_ = above;
     return;
   }
-  svd_.compute(Jd_, options);
+  if (have_vectors_)
+    svd_.compute(Jd_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  else
+    scaled_values_.compute(Jd_);
   have_scaled_ = true;
   vectors_scaled_ = have_vectors_;
-  rank_ = count_above(svd_.singularValues(), tolerance_);
+  rank_ = count_above(decision_values(), tolerance_);
 }
 
 const Eigen::VectorXd& TaskAnalysis::singular_values() const {
-  return svd_plain_.singularValues();
+  if (!have_plain_)
+    throw std::logic_error("singular_values() needs compute(q, Needs::Values or Needs::Vectors)");
+  return have_vectors_ ? svd_plain_.singularValues() : plain_values_.values();
 }
 
 const Eigen::MatrixXd& TaskAnalysis::U() const {
@@ -212,12 +230,12 @@ double TaskAnalysis::inverse_condition() const {
 }
 
 const Eigen::VectorXd& TaskAnalysis::decision_values() {
-  if (!scaled_) return svd_plain_.singularValues();
+  if (!scaled_) return singular_values();
   if (!have_scaled_) {
-    svd_.compute(Jd_, 0);
+    scaled_values_.compute(Jd_);
     have_scaled_ = true;
   }
-  return svd_.singularValues();
+  return vectors_scaled_ ? svd_.singularValues() : scaled_values_.values();
 }
 
 std::optional<double> TaskAnalysis::decision_sigma_min() {
@@ -275,9 +293,9 @@ Eigen::MatrixXd TaskAnalysis::lost_directions() {
   if (!have_vectors_) throw std::logic_error("lost_directions() needs compute(q, Needs::Vectors)");
   const int mm = m(), r = rank_max();
   if (rank_ >= r) return Eigen::MatrixXd(mm, 0);
-  Eigen::MatrixXd Ns =
-      vectors_scaled_ ? orthonormal_image(row_scale_, svd_.matrixU().rightCols(mm - rank_))
-                      : Eigen::MatrixXd(svd_plain_.matrixU().rightCols(mm - rank_));
+  Eigen::MatrixXd Ns = vectors_scaled_
+                           ? orthonormal_image(row_scale_, svd_.matrixU().rightCols(mm - rank_))
+                           : Eigen::MatrixXd(svd_plain_.matrixU().rightCols(mm - rank_));
   if (r < mm && have_q_) {
     // Directions no configuration reaches are not lost here: remove the left null space of a
     // regular configuration close by. Steps are relative to each joint's range (radians for
@@ -321,9 +339,8 @@ NullSpace TaskAnalysis::null_space() const {
   NullSpace ns;
   ns.rank = rank_;
   // null(Jt) = C null(D Jt C), orthonormalised in the joint space of Jt.
-  ns.basis = vectors_scaled_
-                 ? orthonormal_image(col_scale_, svd_.matrixV().rightCols(n() - rank_))
-                 : Eigen::MatrixXd(svd_plain_.matrixV().rightCols(n() - rank_));
+  ns.basis = vectors_scaled_ ? orthonormal_image(col_scale_, svd_.matrixV().rightCols(n() - rank_))
+                             : Eigen::MatrixXd(svd_plain_.matrixV().rightCols(n() - rank_));
   fix_signs(ns.basis);
   if (ns.basis.cols() > 0 && m() > 0) {
     const Eigen::MatrixXd JN = Jt_ * ns.basis;

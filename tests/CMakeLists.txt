@@ -80,3 +80,9 @@ endif()
 if(TARGET moro-cli-map AND TARGET moro_unit_tests)
   add_dependencies(moro_unit_tests moro-cli-map)  # draw_map runs it (test_picture_options.cpp)
 endif()
+
+# LAPACK (numpy) is the oracle of the singular values and rank decisions of `moro-cli rank` on
+# random and near-singular configurations (6 x 6, 6 x 7 and 3 x n task Jacobians).
+add_test(NAME python.check_rank_numpy
+         COMMAND ${MORO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_rank_numpy.py
+                 $<TARGET_FILE:moro-cli> ${PROJECT_SOURCE_DIR}/robots)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cstdint>
 #include <optional>
@@ -33,6 +34,25 @@ extern const char* const kRowNames[6];
 Eigen::MatrixXd task_jacobian(const Jacobian& J, const Task& task);
 // As above into Jt (no allocation once Jt has the right size).
 void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt);
+
+// The singular values (descending, min(m, n) of them, in the unit of the entries) of an m x n
+// matrix, bit for bit those of Eigen::JacobiSVD<MatrixXd> (same column-pivoting QR of the
+// longer side, same two-sided Jacobi rotations, same order), without U or V and without heap
+// allocation once sized. About 2x faster for min(m, n) <= 6 (a task Jacobian): the Jacobi sweeps
+// run on a fixed-size work matrix. Larger or non-finite input goes to JacobiSVD itself.
+class SingularValueSolver {
+ public:
+  SingularValueSolver() = default;
+  SingularValueSolver(Eigen::Index rows, Eigen::Index cols);
+  const Eigen::VectorXd& compute(const Eigen::Ref<const Eigen::MatrixXd>& A);
+  const Eigen::VectorXd& values() const { return values_; }
+
+ private:
+  Eigen::MatrixXd scaled_;  // A / max |a_ij|, transposed when A has more columns than rows
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> fallback_;
+  Eigen::VectorXd values_;
+};
 
 // Singular values and rank of a task Jacobian, as docs/cli.md defines them.
 struct RankInfo {

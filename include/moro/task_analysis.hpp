@@ -46,8 +46,10 @@ struct TolerancePolicy {
 class TaskAnalysis {
  public:
   // Which parts of the SVD compute() must give: values only (rank, sigma_min, condition) or also
-  // the singular vectors (lost directions, null space).
-  enum class Needs { Values, Vectors };
+  // the singular vectors (lost directions, null space). Two cheaper modes for searches:
+  // DecisionValues gives rank() and decision_values() only (not the values of Jt where they
+  // differ); Matrix gives J(), Jt() and decision_matrix() only (no SVD at all).
+  enum class Needs { Values, Vectors, DecisionValues, Matrix };
 
   // Samples `samples` seeded configurations within the limits (deterministic) for the scale and
   // rank_max. rank_max_override >= 0: use it instead of the sampled rank_max. The analysis keeps
@@ -140,10 +142,12 @@ class TaskAnalysis {
   Eigen::VectorXd row_scale_, col_scale_;  // D (m) and C (n)
   Frames frames_;
   Jacobian J_;
-  Eigen::MatrixXd Jt_, Jd_;  // task Jacobian and the decision matrix D Jt
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_, svd_plain_;
+  Eigen::MatrixXd Jt_, Jd_;                            // task Jacobian and the decision matrix D Jt
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_, svd_plain_;  // with U and V (Needs::Vectors)
+  SingularValueSolver plain_values_, scaled_values_;   // values only, of Jt and of D Jt C
   bool have_vectors_ = false;
-  bool have_scaled_ = false;     // svd_ (of D Jt C) is of the current configuration
+  bool have_plain_ = false;      // the values of Jt are of the current configuration
+  bool have_scaled_ = false;     // the values of D Jt C are of the current configuration
   bool vectors_scaled_ = false;  // the singular vectors to use are svd_'s (else svd_plain_'s)
   double bound_ = 1, inverse_bound_ = 1;  // |D| |C| and |D^-1| |C^-1|
   int rank_ = 0;

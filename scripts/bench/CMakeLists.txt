@@ -13,3 +13,7 @@ if(orocos_kdl_FOUND)
 else()
   message(STATUS "moro benchmarks: Orocos KDL not found, KDL comparison left out")
 endif()
+
+# The rank analysis: singular values of task Jacobians (Eigen's JacobiSVD against moro's solver).
+add_executable(moro_bench_analysis bench_analysis.cpp)
+target_link_libraries(moro_bench_analysis PRIVATE moro benchmark::benchmark)

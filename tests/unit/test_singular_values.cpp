@@ -1,0 +1,102 @@
+// moro::SingularValueSolver against Eigen's JacobiSVD (the algorithm it reproduces): the same
+// singular values to the bit on random, rank-deficient, scaled and degenerate matrices of every
+// task shape (1..6 rows, 1..9 columns, both QR paths); and the cheaper TaskAnalysis modes give
+// the decision values and matrices of the full one.
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <cstring>
+#include <random>
+
+#include "moro/analysis.hpp"
+#include "moro/task_analysis.hpp"
+#include "test_singularities_robots.hpp"
+
+namespace unity_test_singular_values {
+
+using namespace moro;
+
+namespace {
+
+void expect_bits(const Eigen::MatrixXd& A, SingularValueSolver& solver, const std::string& what) {
+  const Eigen::VectorXd eigen = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();
+  const Eigen::VectorXd& ours = solver.compute(A);
+  ASSERT_EQ(ours.size(), eigen.size()) << what;
+  EXPECT_EQ(std::memcmp(ours.data(), eigen.data(), sizeof(double) * eigen.size()), 0)
+      << what << "\nours  " << ours.transpose() << "\neigen " << eigen.transpose();
+}
+
+}  // namespace
+
+TEST(SingularValueSolver, BitIdenticalToJacobiSVD) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g;
+  SingularValueSolver solver;  // reused across shapes: sizes change between calls
+  for (int m = 1; m <= 6; ++m)
+    for (int n = 1; n <= 9; ++n)
+      for (int t = 0; t < 12; ++t) {
+        Eigen::MatrixXd A(m, n);
+        for (Eigen::Index i = 0; i < A.size(); ++i) A.data()[i] = g(rng);
+        const int r = t % 4;  // 1: rank 1, 2: rank <= 2, 3: a repeated column
+        if (r == 1) A = A.col(0) * A.row(0).cwiseAbs();
+        if (r == 2 && m > 2) A.row(m - 1) = A.row(0) - 2 * A.row(1);
+        if (r == 3 && n > 1) A.col(n - 1) = A.col(0);
+        if (t >= 8) A *= t == 8 ? 1e-200 : t == 9 ? 1e200 : 1.0;
+        if (t == 11) A.col(0).setZero();
+        expect_bits(A, solver,
+                    std::to_string(m) + "x" + std::to_string(n) + " case " + std::to_string(t));
+      }
+  expect_bits(Eigen::MatrixXd::Zero(6, 6), solver, "zero 6x6");
+  expect_bits(Eigen::MatrixXd::Zero(3, 7), solver, "zero 3x7");
+  expect_bits(Eigen::MatrixXd::Identity(6, 6), solver, "identity");
+}
+
+TEST(SingularValueSolver, ClosedFormOfAScaledRotation) {
+  // Q diag(s) R^T with orthogonal Q, R: the values are s, sorted descending.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd X(6, 6), Y(7, 7);
+  for (Eigen::Index i = 0; i < X.size(); ++i) X.data()[i] = g(rng);
+  for (Eigen::Index i = 0; i < Y.size(); ++i) Y.data()[i] = g(rng);
+  const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(X).householderQ();
+  const Eigen::MatrixXd R = Eigen::HouseholderQR<Eigen::MatrixXd>(Y).householderQ();
+  Eigen::VectorXd s(6);
+  s << 0.5, 3, 1e-9, 2, 0, 1;
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6, 7);
+  S.diagonal() = s;
+  const Eigen::VectorXd& v = SingularValueSolver().compute(Q * S * R.transpose());
+  const double expected[6] = {3, 2, 1, 0.5, 1e-9, 0};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(v(i), expected[i], 1e-14) << i;
+}
+
+TEST(TaskAnalysis, CheapModesGiveTheFullModesValues) {
+  // A mixed task of an arm with a prismatic joint: decisions are made on D Jt C.
+  std::vector<DHJoint> joints(4);
+  joints[0].d = 0.4;
+  joints[0].alpha = M_PI / 2;
+  joints[1].a = 0.3;
+  joints[2].type = JointType::Prismatic;
+  joints[2].alpha = M_PI / 2;
+  joints[2].limits = Limits{0, 0.5};
+  joints[3].alpha = -M_PI / 2;
+  const Robot robot(joints, "rrpr");
+  for (const char* task : {"full", "position", "vx,vy,wz"}) {
+    TaskAnalysis full(robot, parse_task(task), Target::tool());
+    TaskAnalysis cheap = full, matrix = full;
+    std::mt19937_64 rng(11);
+    for (int t = 0; t < 40; ++t) {
+      Eigen::VectorXd q = random_configuration(robot, rng);
+      if (t % 4 == 0) q(1) = 0;  // arm stretched: rank drops
+      full.compute(q, TaskAnalysis::Needs::Vectors);
+      cheap.compute(q, TaskAnalysis::Needs::DecisionValues);
+      matrix.compute(q, TaskAnalysis::Needs::Matrix);
+      const Eigen::VectorXd a = full.decision_values(), b = cheap.decision_values();
+      ASSERT_EQ(a.size(), b.size());
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * a.size()), 0) << task << t;
+      EXPECT_EQ(full.rank(), cheap.rank()) << task << t;
+      EXPECT_TRUE(full.decision_matrix() == matrix.decision_matrix()) << task << t;
+    }
+  }
+}
+
+}  // namespace unity_test_singular_values
