@@ -108,7 +108,8 @@ void jacobi_diagonalise(double* w) {
           const double tt = tau > 0 ? 1.0 / (tau + wt) : 1.0 / (tau - wt);
           const double sign_t = tt > 0 ? 1.0 : -1.0;
           const double n = 1.0 / std::sqrt(tt * tt + 1.0);
-          sr = -sign_t * (m01 / std::abs(m01)) * std::abs(tt) * n;
+          // Eigen's y / |y| is exactly +-1 here (y finite, |y| >= DBL_MIN / 2): one division less.
+          sr = -sign_t * std::copysign(1.0, m01) * std::abs(tt) * n;
           cr = n;
         }
         // j_left = rot1 * j_right^T; applied to rows p, q.

@@ -566,10 +566,41 @@ SearchResult search_singularities(const Robot& robot, const SearchOptions& opts)
     }
   }
 
-  for (auto& [key, members] : groups)
-    out.families.push_back(build_family(ev, key, members, opts.seed, budget));
+  // The families are built independently too: in parallel, each on a budget that starts where
+  // the shared one stands now. Their checks of the budget are those of the in-order run as long
+  // as all of them together stay within it (the common case); else they are built again in order.
+  std::vector<std::pair<const Key*, const std::vector<Landing>*>> todo;
+  for (const auto& [key, members] : groups) todo.emplace_back(&key, &members);
+  for (const auto& [key, members] : lower) todo.emplace_back(&key, &members);
+  std::vector<SingularFamily> built(todo.size());
+  bool built_in_order = threads <= 1 || todo.size() <= 1;
+  if (!built_in_order) {
+    std::vector<double> spent(todo.size(), 0.0);
+    std::vector<Evaluator> evs(static_cast<size_t>(threads), ev);
+    parallel_chunks(static_cast<long long>(todo.size()), 1, threads,
+                    [&](int worker, long long b, long long e) {
+                      for (long long i = b; i < e; ++i) {
+                        Budget own = budget;
+                        const size_t t = static_cast<size_t>(i);
+                        built[t] = build_family(evs[static_cast<size_t>(worker)], *todo[t].first,
+                                                *todo[t].second, opts.seed, own);
+                        spent[t] = own.used - budget.used;
+                      }
+                    });
+    double total = budget.used;
+    for (double x : spent) total += x;
+    if (total < budget.limit)
+      budget.used = total;
+    else
+      built_in_order = true;
+  }
+  if (built_in_order)
+    for (size_t t = 0; t < todo.size(); ++t)
+      built[t] = build_family(ev, *todo[t].first, *todo[t].second, opts.seed, budget);
+  size_t next_built = 0;
+  for (size_t g = 0; g < groups.size(); ++g) out.families.push_back(std::move(built[next_built++]));
   for (auto& [key, members] : lower) {
-    SingularFamily f = build_family(ev, key, members, opts.seed, budget);
+    SingularFamily f = std::move(built[next_built++]);
     // Against the final family list (after absorb_near_crossings): only families that exist.
     for (const Key& nk : lower_meets[key]) {
       const auto it = std::find(order.begin(), order.end(), nk);

@@ -134,11 +134,13 @@ void one_sided_jacobi(double* a, double* sv) {  // a: L x D column-major, D <= L
 Eigen::VectorXd one_sided_values(const Eigen::MatrixXd& A) {
   double w[36], sv[6];
   if (A.rows() == 6 && A.cols() == 6) {
-    Eigen::Map<Eigen::Matrix<double, 6, 6>>(w) = A;
+    Eigen::Map<Eigen::Matrix<double, 6, 6>> W(w);
+    W = A;
     one_sided_jacobi<6, 6>(w, sv);
     return Eigen::Map<Eigen::VectorXd>(sv, 6);
   }
-  Eigen::Map<Eigen::Matrix<double, 6, 3>>(w) = A.transpose();
+  Eigen::Map<Eigen::Matrix<double, 6, 3>> W(w);
+  W = A.transpose();
   one_sided_jacobi<6, 3>(w, sv);
   return Eigen::Map<Eigen::VectorXd>(sv, 3);
 }

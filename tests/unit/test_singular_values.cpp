@@ -64,7 +64,8 @@ TEST(SingularValueSolver, ClosedFormOfAScaledRotation) {
   s << 0.5, 3, 1e-9, 2, 0, 1;
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6, 7);
   S.diagonal() = s;
-  const Eigen::VectorXd& v = SingularValueSolver().compute(Q * S * R.transpose());
+  SingularValueSolver solver;
+  const Eigen::VectorXd& v = solver.compute(Q * S * R.transpose());
   const double expected[6] = {3, 2, 1, 0.5, 1e-9, 0};
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(v(i), expected[i], 1e-14) << i;
 }
