@@ -38,8 +38,8 @@ void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt);
 // The singular values (descending, min(m, n) of them, in the unit of the entries) of an m x n
 // matrix, bit for bit those of Eigen::JacobiSVD<MatrixXd> (same column-pivoting QR of the
 // longer side, same two-sided Jacobi rotations, same order), without U or V and without heap
-// allocation once sized. About 2x faster for min(m, n) <= 6 (a task Jacobian): the Jacobi sweeps
-// run on a fixed-size work matrix. Larger or non-finite input goes to JacobiSVD itself.
+// allocation once sized: 1.1-1.4x faster for min(m, n) <= 6 (a task Jacobian), the Jacobi
+// sweeps running on a fixed-size work matrix. Larger or non-finite input goes to JacobiSVD.
 class SingularValueSolver {
  public:
   SingularValueSolver() = default;

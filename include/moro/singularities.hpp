@@ -113,7 +113,8 @@ struct SearchOptions {
   SingularityOptions singularity;
   int samples = 200;  // seeded starts
   std::uint64_t seed = 1;
-  // Threads for the starts (0: default_threads(), all cores); the result does not depend on it.
+  // Threads for the starts and for building the families (0: default_threads(), all cores; 1:
+  // the calling thread only). The result does not depend on it.
   int threads = 0;
   // Called with the fraction done (0..1), from the calling thread.
   std::function<void(double)> progress;
