@@ -1,6 +1,9 @@
 #include "moro/kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "sincos.hpp"
 
 namespace moro {
 
@@ -16,10 +19,10 @@ Eigen::Matrix4d Pose::matrix() const {
 }
 
 namespace {
-// cos/sin of theta_i = q + offset, by the angle-addition formula so that an exact offset (say
-// pi/2) stays exact at q = 0. A zero offset (the usual case) needs no addition: same values.
-inline void joint_angle(double q, const Robot::Trig& t, double& c, double& s) {
-  const double sq = std::sin(q), cq = std::cos(q);
+// cos/sin of theta_i = q + offset from sq = sin q, cq = cos q, by the angle-addition formula so
+// that an exact offset (say pi/2) stays exact at q = 0. A zero offset (the usual case) needs no
+// addition.
+inline void joint_angle(double sq, double cq, const Robot::Trig& t, double& c, double& s) {
   if (t.st == 0 && t.ct == 1) {
     c = cq;
     s = sq;
@@ -77,11 +80,11 @@ inline void mdh_step(const Pose& prev, double ct, double st, const Robot::Trig& 
   if (d != 0) cur.p += d * z;
 }
 
-// cos/sin of theta_i and d_i of row j at joint value q.
-inline void joint_values(const DHJoint& j, const Robot::Trig& t, double q, double& ct, double& st,
-                         double& d) {
+// cos/sin of theta_i and d_i of row j at joint value q, given sq = sin q and cq = cos q.
+inline void joint_values(const DHJoint& j, const Robot::Trig& t, double q, double sq, double cq,
+                         double& ct, double& st, double& d) {
   if (j.type == JointType::Revolute) {
-    joint_angle(q, t, ct, st);
+    joint_angle(sq, cq, t, ct, st);
     d = j.d;
   } else {
     ct = t.ct;
@@ -100,26 +103,32 @@ void forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Fra
   P0.R = robot.base().linear();
   P0.p = robot.base().translation();
 
-  // One branch per pass, not per joint: the classic loop is the hot path.
+  // The sines and cosines of a block of joint values first, side by side (they do not depend on
+  // the chain), then the serial frame updates. One convention branch per block, not per joint.
   const auto& joints = robot.joints();
+  out.axis_shift_ = robot.convention() == Convention::Classic ? 0 : 1;
+  constexpr int kBlock = 16;
+  double sq[kBlock], cq[kBlock];
   double ct, st, d;
-  if (robot.convention() == Convention::Classic) {
-    out.axis_shift_ = 0;
-    for (int i = 0; i < n; ++i) {
-      const DHJoint& j = joints[static_cast<size_t>(i)];
-      const Robot::Trig& t = robot.trig(i);
-      joint_values(j, t, q[i], ct, st, d);
-      dh_step(out.T_[static_cast<size_t>(i)], ct, st, t, j.a, d,
-              out.T_[static_cast<size_t>(i) + 1]);
-    }
-  } else {
-    out.axis_shift_ = 1;
-    for (int i = 0; i < n; ++i) {
-      const DHJoint& j = joints[static_cast<size_t>(i)];
-      const Robot::Trig& t = robot.trig(i);
-      joint_values(j, t, q[i], ct, st, d);
-      mdh_step(out.T_[static_cast<size_t>(i)], ct, st, t, j.a, d,
-               out.T_[static_cast<size_t>(i) + 1]);
+  for (int b = 0; b < n; b += kBlock) {
+    const int m = std::min(kBlock, n - b);
+    detail::sincos_batch(q.data() + b, sq, cq, m);
+    if (robot.convention() == Convention::Classic) {
+      for (int i = b; i < b + m; ++i) {
+        const DHJoint& j = joints[static_cast<size_t>(i)];
+        const Robot::Trig& t = robot.trig(i);
+        joint_values(j, t, q[i], sq[i - b], cq[i - b], ct, st, d);
+        dh_step(out.T_[static_cast<size_t>(i)], ct, st, t, j.a, d,
+                out.T_[static_cast<size_t>(i) + 1]);
+      }
+    } else {
+      for (int i = b; i < b + m; ++i) {
+        const DHJoint& j = joints[static_cast<size_t>(i)];
+        const Robot::Trig& t = robot.trig(i);
+        joint_values(j, t, q[i], sq[i - b], cq[i - b], ct, st, d);
+        mdh_step(out.T_[static_cast<size_t>(i)], ct, st, t, j.a, d,
+                 out.T_[static_cast<size_t>(i) + 1]);
+      }
     }
   }
   const Pose& last = out.T_[static_cast<size_t>(n)];
