@@ -57,12 +57,12 @@ inline D poly8(D z, D z2, const double (&c)[8]) {
 }
 
 // Taylor coefficients: sin y = y + y z S(z), cos y = 1 - z/2 + z^2 C(z), z = y^2.
-constexpr double kSin[8] = {-1.0 / 6.0,         1.0 / 120.0,          -1.0 / 5040.0,
-                            1.0 / 362880.0,     -1.0 / 39916800.0,    1.0 / 6227020800.0,
-                            -1.0 / 1307674368000.0, 1.0 / 355687428096000.0};
-constexpr double kCos[8] = {1.0 / 24.0,          -1.0 / 720.0,         1.0 / 40320.0,
-                            -1.0 / 3628800.0,    1.0 / 479001600.0,    -1.0 / 87178291200.0,
-                            1.0 / 20922789888000.0, -1.0 / 6402373705728000.0};
+constexpr double kSin[8] = {
+    -1.0 / 6.0,        1.0 / 120.0,        -1.0 / 5040.0,          1.0 / 362880.0,
+    -1.0 / 39916800.0, 1.0 / 6227020800.0, -1.0 / 1307674368000.0, 1.0 / 355687428096000.0};
+constexpr double kCos[8] = {
+    1.0 / 24.0,        -1.0 / 720.0,         1.0 / 40320.0,          -1.0 / 3628800.0,
+    1.0 / 479001600.0, -1.0 / 87178291200.0, 1.0 / 20922789888000.0, -1.0 / 6402373705728000.0};
 
 // sin and cos of L angles with |x| < kSincosVectorBound.
 template <int L>
@@ -103,20 +103,17 @@ inline void sincos_lanes(typename Lanes<L>::D x, typename Lanes<L>::D& s_out,
   const I swap = -(quadrant & 1);  // all ones where q is odd
   const I sin_sign = (quadrant & 2) << 62;
   const I cos_sign = ((quadrant + 1) & 2) << 62;
-  I s = (((I)cos_y & swap) | ((I)sin_y & ~swap)) ^ sin_sign;
-  I c = (((I)sin_y & swap) | ((I)cos_y & ~swap)) ^ cos_sign;
+  const I s = (((I)cos_y & swap) | ((I)sin_y & ~swap)) ^ sin_sign;
+  const I c = (((I)sin_y & swap) | ((I)cos_y & ~swap)) ^ cos_sign;
 
-  // |x| < 2^-27: sin x = x and cos x = 1 correctly rounded, and -0 keeps its sign.
-  const I tiny = (D)((I)x & kAbsMask) < 0x1p-27;
-  const D one = x * 0.0 + 1.0;
-  s = ((I)x & tiny) | (s & ~tiny);
-  c = ((I)one & tiny) | (c & ~tiny);
   s_out = (D)s;
   c_out = (D)c;
 }
 
 // Up to L angles from x[0..m): vector path, then std::sin/std::cos for lanes out of its range
-// (|x| >= kSincosVectorBound, inf, NaN: the comparison is false for NaN).
+// (|x| >= kSincosVectorBound, inf, NaN: the comparison is false for NaN). Tiny and subnormal x
+// need no case of their own (y = x, z rounds or underflows away: sin x = x, cos x = 1), except
+// the sign of sin(-0), which hi = b + tail loses.
 template <int L>
 inline void sincos_block(const double* x, double* s, double* c, int m) {
   using D = typename Lanes<L>::D;
@@ -131,7 +128,7 @@ inline void sincos_block(const double* x, double* s, double* c, int m) {
   const I in_range = (D)((I)xv & kAbsMask) < kSincosVectorBound;
   for (int k = 0; k < m; ++k) {
     if (in_range[k]) {
-      s[k] = sv[k];
+      s[k] = x[k] == 0 ? x[k] : sv[k];
       c[k] = cv[k];
     } else {
       s[k] = std::sin(x[k]);

@@ -1,5 +1,6 @@
 #include "json_writer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -114,10 +115,13 @@ char* shortest_chars(char* p, double v) {
 }  // namespace
 #endif
 
-void append_number(std::string& out, double v, int precision) {
+namespace {
+// Writes the text of v (as append_number) at dst and returns its end. The text is at most 48
+// bytes (24 in the shortest form); dst needs room for it and for at least 32 bytes.
+inline char* put_number(char* dst, double v, int precision) {
   if (!std::isfinite(v)) {
-    out += "null";
-    return;
+    std::memcpy(dst, "null", 4);
+    return dst + 4;
   }
   v += 0.0;  // -0 prints as 0
   char space[80];
@@ -129,7 +133,21 @@ void append_number(std::string& out, double v, int precision) {
   if (!end)
     end = precision > 0 ? std::to_chars(buf, buf + 48, v, std::chars_format::general, precision).ptr
                         : std::to_chars(buf, buf + 48, v).ptr;
-  out.append(buf, static_cast<size_t>(end - buf));
+  // A fixed-size copy (two 16-byte moves) instead of one of the text's length.
+  std::memcpy(dst, buf, 32);
+  if (end - buf > 32) std::memcpy(dst + 32, buf + 32, static_cast<size_t>(end - buf - 32));
+  return dst + (end - buf);
+}
+
+// Numbers of a row per append: one bounds check and copy into the string instead of one per
+// number (the appends were 11% of a JSON Jacobian stream).
+constexpr Eigen::Index kRowChunk = 16;
+constexpr size_t kNumberRoom = 56;  // per number: a comma and at most 48 bytes of text
+}  // namespace
+
+void append_number(std::string& out, double v, int precision) {
+  char text[kNumberRoom];
+  out.append(text, static_cast<size_t>(put_number(text, v, precision) - text));
 }
 
 void JsonWriter::separate() {
@@ -261,9 +279,14 @@ JsonWriter& JsonWriter::null() {
 JsonWriter& JsonWriter::vector(const Eigen::Ref<const Eigen::VectorXd>& v) {
   separate();
   out_.push_back('[');
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (i) out_.push_back(',');
-    number(v(i));
+  char text[kRowChunk * kNumberRoom];
+  for (Eigen::Index i = 0; i < v.size(); i += kRowChunk) {
+    char* p = text;
+    for (Eigen::Index k = i; k < std::min(v.size(), i + kRowChunk); ++k) {
+      if (k) *p++ = ',';
+      p = put_number(p, v(k), precision_);
+    }
+    out_.append(text, static_cast<size_t>(p - text));
   }
   out_.push_back(']');
   return *this;
@@ -272,13 +295,21 @@ JsonWriter& JsonWriter::vector(const Eigen::Ref<const Eigen::VectorXd>& v) {
 JsonWriter& JsonWriter::matrix(const Eigen::Ref<const Eigen::MatrixXd>& M) {
   separate();
   out_.push_back('[');
+  char text[kRowChunk * kNumberRoom + 2];
   for (Eigen::Index r = 0; r < M.rows(); ++r) {
-    out_ += r ? ",[" : "[";
+    char* p = text;
+    if (r) *p++ = ',';
+    *p++ = '[';
     for (Eigen::Index c = 0; c < M.cols(); ++c) {
-      if (c) out_.push_back(',');
-      number(M(r, c));
+      if (c) *p++ = ',';
+      if (c && c % kRowChunk == 0) {  // a long row: flush the chunk
+        out_.append(text, static_cast<size_t>(p - text));
+        p = text;
+      }
+      p = put_number(p, M(r, c), precision_);
     }
-    out_.push_back(']');
+    *p++ = ']';
+    out_.append(text, static_cast<size_t>(p - text));
   }
   out_.push_back(']');
   return *this;

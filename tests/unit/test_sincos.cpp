@@ -64,10 +64,24 @@ TEST(Sincos, WithinTheDocumentedUlpBound) {
 
 TEST(Sincos, EdgeAngles) {
   const double tiny = std::numeric_limits<double>::denorm_min();
-  const std::vector<double> x = {0.0,      -0.0,     tiny,        -tiny,      1e-300,
-                                 0x1p-28,  -0x1p-27, 0x1.0p-26,   M_PI / 2,   -M_PI / 2,
-                                 M_PI,     -M_PI,    M_PI / 4,    3 * M_PI / 4,
-                                 2 * M_PI, 1e5 * M_PI, 0.7853981633974483, 2.356194490192345};
+  const std::vector<double> x = {0.0,
+                                 -0.0,
+                                 tiny,
+                                 -tiny,
+                                 1e-300,
+                                 0x1p-28,
+                                 -0x1p-27,
+                                 0x1.0p-26,
+                                 M_PI / 2,
+                                 -M_PI / 2,
+                                 M_PI,
+                                 -M_PI,
+                                 M_PI / 4,
+                                 3 * M_PI / 4,
+                                 2 * M_PI,
+                                 1e5 * M_PI,
+                                 0.7853981633974483,
+                                 2.356194490192345};
   std::vector<double> s(x.size()), c(x.size());
   sincos_batch(x.data(), s.data(), c.data(), static_cast<int>(x.size()));
   for (size_t i = 0; i < x.size(); ++i) {
@@ -88,8 +102,9 @@ TEST(Sincos, EdgeAngles) {
 // At and beyond the vector path's bound, and for inf/NaN, the values are std::sin/std::cos's.
 TEST(Sincos, LargeAndNonFiniteAnglesAreTheLibrarys) {
   const double inf = std::numeric_limits<double>::infinity();
-  const std::vector<double> x = {kSincosVectorBound, -kSincosVectorBound, 1.5e6, -7.25e8,
-                                 1e22,  1e100, -1e100, inf, -inf, std::nan("")};
+  const std::vector<double> x = {
+      kSincosVectorBound, -kSincosVectorBound, 1.5e6, -7.25e8, 1e22, 1e100, -1e100, inf, -inf,
+      std::nan("")};
   std::vector<double> s(x.size()), c(x.size());
   sincos_batch(x.data(), s.data(), c.data(), static_cast<int>(x.size()));
   for (size_t i = 0; i < x.size(); ++i) {
