@@ -17,6 +17,14 @@
 #include <cstdint>
 #include <cstring>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define MORO_SINCOS_AVX 1
+// Vectors of 4 doubles are passed only between inlined functions: no ABI is involved.
+#pragma GCC diagnostic ignored "-Wpsabi"
+#else
+#define MORO_SINCOS_AVX 0
+#endif
+
 namespace moro::detail {
 
 namespace {
@@ -41,7 +49,7 @@ constexpr std::int64_t kAbsMask = INT64_MAX;
 
 // a + b = s + e exactly (Knuth's two-sum, no assumption on magnitudes).
 template <class D>
-inline void two_sum(D a, D b, D& s, D& e) {
+__attribute__((always_inline)) inline void two_sum(D a, D b, D& s, D& e) {
   s = a + b;
   const D bb = s - a;
   e = (a - (s - bb)) + (b - bb);
@@ -49,7 +57,7 @@ inline void two_sum(D a, D b, D& s, D& e) {
 
 // c0 + c1 z + ... + c7 z^7 by Estrin's scheme (depth 3 instead of Horner's 7), z2 = z^2.
 template <class D>
-inline D poly8(D z, D z2, const double (&c)[8]) {
+__attribute__((always_inline)) inline D poly8(D z, D z2, const double (&c)[8]) {
   const D z4 = z2 * z2;
   const D p01 = c[0] + c[1] * z, p23 = c[2] + c[3] * z;
   const D p45 = c[4] + c[5] * z, p67 = c[6] + c[7] * z;
@@ -66,8 +74,9 @@ constexpr double kCos[8] = {
 
 // sin and cos of L angles with |x| < kSincosVectorBound.
 template <int L>
-inline void sincos_lanes(typename Lanes<L>::D x, typename Lanes<L>::D& s_out,
-                         typename Lanes<L>::D& c_out) {
+__attribute__((always_inline)) inline void sincos_lanes(const typename Lanes<L>::D& x,
+                                                        typename Lanes<L>::D& s_out,
+                                                        typename Lanes<L>::D& c_out) {
   using D = typename Lanes<L>::D;
   using I = typename Lanes<L>::I;
   const D t = x * kTwoOverPi + kRoundMagic;
@@ -115,7 +124,8 @@ inline void sincos_lanes(typename Lanes<L>::D x, typename Lanes<L>::D& s_out,
 // need no case of their own (y = x, z rounds or underflows away: sin x = x, cos x = 1), except
 // the sign of sin(-0), which hi = b + tail loses.
 template <int L>
-inline void sincos_block(const double* x, double* s, double* c, int m) {
+__attribute__((always_inline)) inline void sincos_block(const double* x, double* s, double* c,
+                                                        int m) {
   using D = typename Lanes<L>::D;
   using I = typename Lanes<L>::I;
   D xv;
@@ -138,9 +148,27 @@ inline void sincos_block(const double* x, double* s, double* c, int m) {
 }
 }  // namespace
 
-void sincos_batch(const double* x, double* s, double* c, int n) {
+void sincos_batch_sse2(const double* x, double* s, double* c, int n) {
   // Pairs: measured faster than 4 or 8 lanes per call on SSE2 (those spill registers).
   for (int i = 0; i < n; i += 2) sincos_block<2>(x + i, s + i, c + i, n - i < 2 ? n - i : 2);
+}
+
+#if MORO_SINCOS_AVX
+// The same operations four lanes at a time in AVX registers (no FMA: each lane's result is
+// the same IEEE operations, so the same bits as the SSE2 path).
+__attribute__((target("avx"))) void sincos_batch_avx(const double* x, double* s, double* c, int n) {
+  int i = 0;
+  for (; n - i > 2; i += 4) sincos_block<4>(x + i, s + i, c + i, n - i < 4 ? n - i : 4);
+  if (i < n) sincos_block<2>(x + i, s + i, c + i, n - i);
+}
+#endif
+
+void sincos_batch(const double* x, double* s, double* c, int n) {
+#if MORO_SINCOS_AVX
+  static const bool has_avx = __builtin_cpu_supports("avx");
+  if (has_avx) return sincos_batch_avx(x, s, c, n);
+#endif
+  sincos_batch_sse2(x, s, c, n);
 }
 
 }  // namespace moro::detail

@@ -12,6 +12,10 @@ inline constexpr double kSincosVectorBound = 1e6;
 // about 1.7% of angles), tests/unit/test_sincos.cpp; sin x = x and cos x = 1 for |x| < 2^-27
 // (subnormals and -0 included), as correctly rounded. The same bits on every x86-64 (SSE2, no fused
 // multiply-add).
+// Two angles per SSE2 register; sincos_batch takes four per AVX register where the CPU has AVX.
 void sincos_batch(const double* x, double* s, double* c, int n);
+
+// The SSE2 path alone, for tests: sincos_batch must give the same bits.
+void sincos_batch_sse2(const double* x, double* s, double* c, int n);
 
 }  // namespace moro::detail

@@ -133,6 +133,26 @@ TEST(Sincos, IndependentOfBatchLayout) {
   }
 }
 
+// The AVX path (where the CPU has it) and the SSE2 path give the same bits, so moro's output
+// does not depend on the machine.
+TEST(Sincos, SameBitsOnEveryPath) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-20, 20);
+  for (int n = 1; n <= 9; ++n) {
+    std::vector<double> x(static_cast<size_t>(n)), s(x.size()), c(x.size()), s2(x.size()),
+        c2(x.size());
+    for (int rep = 0; rep < 2000; ++rep) {
+      for (double& v : x) v = u(rng);
+      sincos_batch(x.data(), s.data(), c.data(), n);
+      moro::detail::sincos_batch_sse2(x.data(), s2.data(), c2.data(), n);
+      for (size_t i = 0; i < x.size(); ++i) {
+        ASSERT_EQ(bits(s[i]), bits(s2[i])) << x[i];
+        ASSERT_EQ(bits(c[i]), bits(c2[i])) << x[i];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 }  // namespace unity_test_sincos
