@@ -49,7 +49,7 @@ constexpr std::int64_t kAbsMask = INT64_MAX;
 
 // a + b = s + e exactly (Knuth's two-sum, no assumption on magnitudes).
 template <class D>
-__attribute__((always_inline)) inline void two_sum(D a, D b, D& s, D& e) {
+__attribute__((always_inline)) inline void two_sum(const D& a, const D& b, D& s, D& e) {
   s = a + b;
   const D bb = s - a;
   e = (a - (s - bb)) + (b - bb);
@@ -57,7 +57,7 @@ __attribute__((always_inline)) inline void two_sum(D a, D b, D& s, D& e) {
 
 // c0 + c1 z + ... + c7 z^7 by Estrin's scheme (depth 3 instead of Horner's 7), z2 = z^2.
 template <class D>
-__attribute__((always_inline)) inline D poly8(D z, D z2, const double (&c)[8]) {
+__attribute__((always_inline)) inline D poly8(const D& z, const D& z2, const double (&c)[8]) {
   const D z4 = z2 * z2;
   const D p01 = c[0] + c[1] * z, p23 = c[2] + c[3] * z;
   const D p45 = c[4] + c[5] * z, p67 = c[6] + c[7] * z;
