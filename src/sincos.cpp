@@ -1,5 +1,5 @@
-// Two angles per SSE2 register: a branch-free reduction to [-pi/4, pi/4] and Taylor kernels
-// (polynomials by Estrin's scheme: a shorter dependency chain than Horner's).
+// Two angles per SSE2 register, four per AVX register: a branch-free reduction to [-pi/4, pi/4] and
+// Taylor kernels (polynomials by Estrin's scheme: a shorter dependency chain than Horner's).
 // glibc's sincos costs about 120 instructions and a mispredicted range branch per call; the
 // forward pass needs the sine and cosine of every joint angle, and those are independent, so
 // they are computed here side by side before the serial chain of frame updates.
@@ -9,8 +9,8 @@
 // Taylor series to x^17 / x^18, whose truncation is below 2^-63 relative on |y| <= pi/4; the
 // first-order correction for lo; cos's 1 - y^2/2 with y^2 as an exact product (Dekker) and the
 // rounding error of 1 - hz recovered. Each result is the rounding of hi plus a small sum, so
-// its error stays just above half an ulp. No fused multiply-add: the default x86-64 flags
-// have none, so the bits are the same on every machine.
+// its error stays just above half an ulp (0.86 measured). No fused multiply-add (neither the
+// default x86-64 flags nor target("avx") enable it), so the bits are the same on every machine.
 #include "sincos.hpp"
 
 #include <cmath>

@@ -10,9 +10,8 @@ inline constexpr double kSincosVectorBound = 1e6;
 // s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n (x in rad). Within 0.9 ulp of the exact values
 // (measured at most 0.86 ulp; glibc's sin/cos, 0.52 ulp: the two differ in the last bit for
 // about 1.7% of angles), tests/unit/test_sincos.cpp; sin x = x and cos x = 1 for |x| < 2^-27
-// (subnormals and -0 included), as correctly rounded. The same bits on every x86-64 (SSE2, no fused
-// multiply-add).
-// Two angles per SSE2 register; sincos_batch takes four per AVX register where the CPU has AVX.
+// (subnormals and -0 included), as correctly rounded. Two angles per SSE2 register, four per
+// AVX register where the CPU has AVX: the same bits on every x86-64 (no fused multiply-add).
 void sincos_batch(const double* x, double* s, double* c, int n);
 
 // The SSE2 path alone, for tests: sincos_batch must give the same bits.
