@@ -3,7 +3,7 @@
 # with hyperfine next to /bin/true (the cost of starting any process here), `--version` (no
 # robot file) and an error path; then each command's median minus /bin/true's, the figure the
 # start-up target is about. Extra binaries (OTHER="old/moro-cli ...") are timed in the same run,
-# interleaved, so that two builds compare on the same machine state.
+# one after the other, so that two builds compare on nearly the same machine state.
 # Usage: scripts/bench_startup.sh [MORO_CLI [ROBOT]]   (RUNS=500 by default; needs hyperfine)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages moro-cli builds and tests with; installs only what is missing.
 # Usage: scripts/install-deps.sh [--bench]   (--bench adds Google Benchmark, hyperfine, time)
-# Orocos KDL is always installed: the test suite uses it as an independent oracle. urdfdom
+# Orocos KDL is always installed: the test suite uses it as an independent oracle, as it uses
+# muparser (the expression evaluator moro-cli had before its own) for expressions. urdfdom
 # (liburdfdom-dev, with TinyXML and console_bridge) builds moro-cli-urdf, the URDF-input helper.
 # cairo (libcairo2-dev, with DejaVu fonts for the text) builds moro-cli-map, the map-picture helper.
 # python3 reads back --format=csv with its csv module (tests/e2e/test_csv.cpp), and with numpy and

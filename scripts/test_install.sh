@@ -79,11 +79,14 @@ got=$(fish -c "source '$fish_script'; complete -C 'moro-cli jacobian robots/plan
 # zsh: compinit finds the script in the installed site-functions and binds it to moro-cli.
 got=$(zsh -fc "fpath=('$prefix/share/zsh/site-functions' \$fpath); autoload -Uz compinit; compinit -u -d '$tmp/zcomp'; print -r -- \${_comps[moro-cli]}")
 [[ $got == _moro-cli ]] || fail "zsh binds moro-cli to '$got'"
-# The .deb: package moro-cli, depending on the shared libraries moro-cli links (yaml-cpp).
+# The .deb: package moro-cli, depending on the shared libraries its helpers link (cairo for
+# moro-cli-map) but not on yaml-cpp or muparser: moro-cli itself is linked statically.
 (cd "$build" && cpack -G DEB -B "$tmp/deb" >"$tmp/cpack.log" 2>&1) || { cat "$tmp/cpack.log" >&2; fail "cpack -G DEB"; }
 deb=$(ls "$tmp"/deb/moro-cli_*.deb)
 [[ $(dpkg-deb -f "$deb" Package) == moro-cli ]] || fail "$deb: package is not moro-cli"
 depends=$(dpkg-deb -f "$deb" Depends)
-[[ $depends == *libyaml-cpp* ]] || fail "$deb: Depends '$depends' lacks libyaml-cpp"
+[[ $depends == *libcairo2* ]] || fail "$deb: Depends '$depends' lacks libcairo2 (moro-cli-map)"
+[[ $depends != *libyaml-cpp* && $depends != *muparser* ]] ||
+  fail "$deb: Depends '$depends' names libraries the static moro-cli does not load"
 dpkg-deb -c "$deb" | grep >/dev/null '/usr/share/man/man1/moro-cli.1' || fail "$deb: no man page"
 echo "test_install: ok ($(wc -w <<<"$subs") subcommands, $(ls "$prefix"/include/moro | wc -l) headers, ${SECONDS}s)"

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -363,6 +364,15 @@ TEST(Picture, MoroCliDoesNotLinkCairo) {
   char buf[4096];
   for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
   EXPECT_EQ(pclose(p), 0);
+  if (text.find("statically linked") != std::string::npos) {
+    // The release binary (MORO_STATIC_CLI): cairo linked in would bring its symbols along.
+    std::ifstream in(MORO_CLI, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 100000u);
+    EXPECT_NE(bytes.find("moro-cli-map"), std::string::npos);  // the helper it runs instead
+    EXPECT_EQ(bytes.find("cairo_"), std::string::npos);
+    return;
+  }
   EXPECT_NE(text.find("libc.so"), std::string::npos) << text;  // ldd did list the libraries
   EXPECT_EQ(text.find("cairo"), std::string::npos) << text;
 }
