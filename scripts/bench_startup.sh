@@ -3,8 +3,9 @@
 # with hyperfine next to /bin/true (the cost of starting any process here), `--version` (no
 # robot file) and an error path; then each command's median minus /bin/true's, the figure the
 # start-up target is about. Extra binaries (OTHER="old/moro-cli ...") are timed in the same run,
-# one after the other, so that two builds compare on nearly the same machine state.
-# Usage: scripts/bench_startup.sh [MORO_CLI [ROBOT]]   (RUNS=500 by default; needs hyperfine)
+# in every round, so that two builds compare on the same machine state: ROUNDS rounds of RUNS
+# runs of every command, so that load that comes and goes falls on all of them alike.
+# Usage: scripts/bench_startup.sh [MORO_CLI [ROBOT]]   (ROUNDS=5, RUNS=100; needs hyperfine)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cli=${1:-build/moro-cli}
@@ -19,16 +20,24 @@ for b in $cli ${OTHER:-}; do
          "$b jacobian $robot --q=$q --format=json"
          "$b jacobian $robot --q=1")   # exit 4: the error path
 done
-out=$(mktemp)
-trap 'rm -f "$out"' EXIT
-hyperfine -N -i --warmup 50 --runs "${RUNS:-500}" --style basic --export-json "$out" "${cmds[@]}" >&2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+for ((r = 1; r <= ${ROUNDS:-5}; r++)); do
+  hyperfine -N -i --warmup 20 --runs "${RUNS:-100}" --style none --export-json "$dir/$r.json" \
+    "${cmds[@]}" >&2
+done
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
-python3 - "$out" <<'EOF'
+cat >"$dir/report.py" <<'EOF'
 import json, statistics, sys
-results = json.load(open(sys.argv[1]))["results"]
-base = statistics.median(results[0]["times"]) * 1e3
+times = {}
+for path in sys.argv[1:]:
+    for r in json.load(open(path))["results"]:
+        times.setdefault(r["command"], []).extend(r["times"])
+names = list(times)
+base = statistics.median(times[names[0]]) * 1e3
 print(f"{'command':<80} {'median ms':>9} {'min ms':>7} {'over /bin/true':>14}")
-for r in results:
-    med, low = statistics.median(r["times"]) * 1e3, min(r["times"]) * 1e3
-    print(f"{r['command'][:80]:<80} {med:9.2f} {low:7.2f} {med - base:14.2f}")
+for name in names:
+    med, low = statistics.median(times[name]) * 1e3, min(times[name]) * 1e3
+    print(f"{name[:80]:<80} {med:9.2f} {low:7.2f} {med - base:14.2f}")
 EOF
+python3 "$dir/report.py" "$dir"/[0-9]*.json
