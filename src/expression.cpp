@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -13,8 +14,27 @@ namespace moro {
 
 namespace {
 // The text as quoted in a message, shortened if long.
+// Control bytes (a NUL would end the message) are shown as '?'.
 std::string shown(const std::string& text) {
-  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+  std::string out = text.size() <= 60 ? text : text.substr(0, 57) + "...";
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return out;
+}
+
+// One character of the text for a message: printable ASCII as itself, other bytes (a line
+// break, a byte of a UTF-8 sequence) as \xNN.
+std::string char_shown(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x20 && u < 0x7f) return std::string(1, c);
+  static const char* const hex = "0123456789abcdef";
+  return std::string("\\x") + hex[u >> 4] + hex[u & 15];
+}
+
+// Whitespace between tokens, as muparser took it: every byte from 0x01 to 0x20, so that a YAML
+// block scalar's line break or a CR of a CRLF file is a space.
+bool is_blank(char c) {
+  return c > 0 && static_cast<unsigned char>(c) <= 0x20;
 }
 
 // The documented names (docs/robot-file.md): constants and functions.
@@ -44,10 +64,8 @@ std::vector<std::string> names_in(const std::string& text) {
       if (i < n && (text[i] == 'e' || text[i] == 'E')) {
         size_t j = i + 1;
         if (j < n && (text[j] == '+' || text[j] == '-')) ++j;
-        if (j < n && is_digit(text[j])) {
-          i = j;
-          while (i < n && is_digit(text[i])) ++i;
-        }
+        i = j;  // an exponent without digits ("1e+") is the parser's to report, not a name
+        while (i < n && is_digit(text[i])) ++i;
       }
     } else if (is_name_start(c)) {
       const size_t b = i;
@@ -116,7 +134,7 @@ class Parser {
     skip_spaces();
     if (i_ < s_.size())
       fail(s_[i_] == ')' ? "expected an operator or the end, got ')' without '('"
-                         : "expected an operator or the end, got '" + std::string(1, s_[i_]) + "'");
+                         : "expected an operator or the end, got '" + char_shown(s_[i_]) + "'");
     return v;
   }
 
@@ -127,7 +145,7 @@ class Parser {
   [[noreturn]] void fail(const std::string& what) const { throw ParseError(i_ + 1, what); }
 
   void skip_spaces() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) ++i_;
+    while (i_ < s_.size() && is_blank(s_[i_])) ++i_;
   }
   bool take(char c) {
     skip_spaces();
@@ -193,13 +211,13 @@ class Parser {
       Depth guard(*this);
       const double v = sum();
       if (!take(')'))
-        fail(i_ < s_.size() ? "expected ')', got '" + std::string(1, s_[i_]) + "'"
+        fail(i_ < s_.size() ? "expected ')', got '" + char_shown(s_[i_]) + "'"
                             : "expected ')', got the end of the expression");
       return v;
     }
     if (is_digit(c) || c == '.') return number();
     if (is_name_start(c)) return named();
-    fail("expected a value, got '" + std::string(1, c) + "'");
+    fail("expected a value, got '" + char_shown(c) + "'");
   }
 
   double number() {
@@ -209,10 +227,13 @@ class Parser {
     if (i_ < s_.size() && (s_[i_] == 'e' || s_[i_] == 'E')) {
       size_t j = i_ + 1;
       if (j < s_.size() && (s_[j] == '+' || s_[j] == '-')) ++j;
-      if (j < s_.size() && is_digit(s_[j])) {
+      if (j >= s_.size() || !is_digit(s_[j])) {
+        const std::string literal = s_.substr(b, j - b);
         i_ = j;
-        while (i_ < s_.size() && is_digit(s_[i_])) ++i_;
+        fail("expected digits in the exponent of '" + shown(literal) + "'");
       }
+      i_ = j;
+      while (i_ < s_.size() && is_digit(s_[i_])) ++i_;
     }
     double v = 0;
     const auto r = std::from_chars(s_.data() + b, s_.data() + i_, v);
@@ -226,7 +247,7 @@ class Parser {
       v = std::strtod(s_.substr(b, i_ - b).c_str(), nullptr);
     }
     if (i_ < s_.size() && (is_name_start(s_[i_]) || s_[i_] == '.'))
-      fail("expected an operator after the number, got '" + std::string(1, s_[i_]) + "'");
+      fail("expected an operator after the number, got '" + char_shown(s_[i_]) + "'");
     return v;
   }
 
@@ -241,7 +262,7 @@ class Parser {
     std::vector<double> args{sum()};
     while (take(',')) args.push_back(sum());
     if (!take(')'))
-      fail(i_ < s_.size() ? "expected ')' or ',', got '" + std::string(1, s_[i_]) + "'"
+      fail(i_ < s_.size() ? "expected ')' or ',', got '" + char_shown(s_[i_]) + "'"
                           : "expected ')', got the end of the expression");
     const size_t want = name == "atan2" ? 2 : 1;
     if (args.size() != want) {
@@ -258,7 +279,7 @@ class Parser {
     if (name == "acos") return std::acos(x);
     if (name == "atan") return std::atan(x);
     if (name == "atan2") return std::atan2(x, args[1]);
-    if (name == "abs") return std::fabs(x);
+    if (name == "abs") return x >= 0 ? x : -x;  // muparser's: abs(-0) is -0
     if (name == "exp") return std::exp(x);
     if (name == "ln" || name == "log") return std::log(x);
     i_ = b;  // unreachable for checked names; kept so that a new name cannot go unhandled
@@ -304,7 +325,7 @@ double evaluate_expression(const std::string& text) {
       throw std::invalid_argument("expected a finite number, got '" + shown(text) + "'");
     return value;
   }
-  if (text.find_first_not_of(" \t") == std::string::npos)
+  if (std::all_of(text.begin(), text.end(), is_blank))
     throw std::invalid_argument("expected a number or an expression, got an empty value");
   for (const std::string& name : names_in(text))
     if (!known(name))

@@ -70,6 +70,22 @@ TEST(Expression, GarbageEmptyAndNonFiniteAreRejected) {
   expect_rejected("1e200*1e200", "expected a finite number");
 }
 
+// Whitespace is every byte up to 0x20, as muparser had it: a YAML block scalar ends in a line
+// break, a CRLF file's values in a CR.
+TEST(Expression, LineBreaksAndControlBytesAreSpaces) {
+  EXPECT_EQ(evaluate_expression("0.5+0.5\n"), 1.0);
+  EXPECT_EQ(evaluate_expression("pi/2\r"), M_PI / 2);
+  EXPECT_EQ(evaluate_expression("\n2 *\v3\f"), 6.0);
+  expect_rejected("\n\r\t ", "got an empty value");
+}
+
+// muparser's abs is v >= 0 ? v : -v, which keeps the sign of -0 (and so atan2's branch).
+TEST(Expression, AbsKeepsTheSignOfZeroAsMuparser) {
+  EXPECT_TRUE(std::signbit(evaluate_expression("abs(-0)")));
+  EXPECT_EQ(evaluate_expression("atan2(abs(-0), -1)"), -M_PI);
+  EXPECT_EQ(evaluate_expression("abs(-2)"), 2.0);
+}
+
 TEST(Expression, SeveralValuesAreNotOne) {
   // muparser reads "1,2" as two expressions; a DH parameter is one.
   expect_rejected("1,2", "expected one number or expression, got '1,2'");
@@ -183,6 +199,19 @@ TEST(Expression, SyntaxErrorsNameTheColumn) {
   EXPECT_EQ(message("1 < 2"),
             "expected a number or an expression, got '1 < 2' (column 3: "
             "expected an operator or the end, got '<')");
+  EXPECT_EQ(message("1e+"),
+            "expected a number or an expression, got '1e+' (column 4: "
+            "expected digits in the exponent of '1e+')");
+  EXPECT_EQ(message("2*1E"),
+            "expected a number or an expression, got '2*1E' (column 5: "
+            "expected digits in the exponent of '1E')");
+  // Bytes that are not printable ASCII are shown as \xNN; control bytes never cut the message.
+  EXPECT_EQ(message("1\xc3\xa9"),
+            "expected a number or an expression, got '1\xc3\xa9' (column "
+            "2: expected an operator or the end, got '\\xc3')");
+  EXPECT_EQ(message(std::string("1+\0", 3)),
+            "expected a number or an expression, got '1+?' "
+            "(column 3: expected a value, got '\\x00')");
   // Deep nesting is an error, not a stack overflow.
   const std::string deep = std::string(150, '(') + "1" + std::string(150, ')');
   EXPECT_NE(message(deep).find("expected at most 100 nested levels"), std::string::npos);

@@ -89,7 +89,10 @@ class Generator {
         return "0.1";
     }
   }
-  std::string space() { return below(3) == 0 ? " " : ""; }
+  std::string space() {
+    static const char* const blanks[] = {" ", " ", " ", "\t", "\n", "\r"};
+    return below(3) == 0 ? blanks[below(6)] : "";
+  }
   uint64_t below(uint64_t n) { return std::uniform_int_distribution<uint64_t>(0, n - 1)(rng_); }
 
   std::mt19937_64 rng_;
@@ -138,9 +141,11 @@ TEST(ExpressionCorpus, SameValuesAsMuparserToTheBit) {
 }
 
 TEST(ExpressionCorpus, PrecedenceAndAssociativityAsMuparser) {
-  for (const char* text :
-       {"-2^2", "2^-2", "2^3^2", "-2^-2", "2*-3", "2/-4*3", "-3-2", "1-2-3", "2^-1^2", "(-2)^2",
-        "-(2)^3", "8/2/2", "2^0.5^2", "+2^2", "-pi^2", "2*3^2", "-e*-e", "2^(1+1)^2"}) {
+  for (const char* text : {"-2^2",      "2^-2",   "2^3^2",     "-2^-2",      "2*-3",
+                           "2/-4*3",    "-3-2",   "1-2-3",     "2^-1^2",     "(-2)^2",
+                           "-(2)^3",    "8/2/2",  "2^0.5^2",   "+2^2",       "-pi^2",
+                           "2*3^2",     "-e*-e",  "2^(1+1)^2", "abs(-0)",    "atan2(abs(-0),-1)",
+                           "0.5+0.5\n", "pi/2\r", "1\v+\f2",   "\n(1\t+2)\n"}) {
     const double want = muparser_value(text);
     EXPECT_EQ(bits(moro::evaluate_expression(text)), bits(want)) << text << " vs " << want;
   }
