@@ -7,6 +7,7 @@
 
 #include "colour.hpp"
 #include "expect.hpp"
+#include "moro/parallel.hpp"
 
 namespace moro::cli {
 
@@ -73,6 +74,14 @@ void add_common_options(CLI::App* sub, CommonOptions& o, bool with_q) {
                   "recompute its records' q and report the differences (exit 1); stdin is not "
                   "read");
   add_tolerance_options(sub, o.atol, o.rtol);
+  sub->add_option("--threads", o.threads,
+                  "threads computing a stream of configurations, 0 for all cores (default 1); "
+                  "the output does not depend on it")
+      ->check(integer_in(0, 1024, "an integer from 0 to 1024", "0..1024"));
+}
+
+int CommonOptions::stream_threads() const {
+  return threads > 0 ? threads : default_threads();
 }
 
 void add_link_options(CLI::App* sub, CommonOptions& o) {

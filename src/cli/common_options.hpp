@@ -29,6 +29,10 @@ struct CommonOptions {
   bool summary_only = false;   // the summary record alone
   std::string expect;          // --expect=FILE: compare with these golden records (expect.hpp)
   double atol = 1e-9, rtol = 0;
+  int threads = 1;  // --threads: workers of a stdin stream (stream.hpp); 0: all cores
+
+  // The stream's worker count: --threads, or all cores for 0 (parallel.hpp default_threads).
+  int stream_threads() const;
 
   Format fmt() const {
     return format == "json" ? Format::Json : format == "csv" ? Format::Csv : Format::Table;
@@ -37,7 +41,7 @@ struct CommonOptions {
 
 // Adds ROBOT, --q, -f/--format, --deg, --precision, --strict-limits, --color, --base-link,
 // --tip-link, and with --q the options of a stream: --summary, --summary-only, --expect, --atol,
-// --rtol.
+// --rtol, --threads.
 void add_common_options(CLI::App* sub, CommonOptions& o, bool with_q = true);
 
 // Adds --base-link and --tip-link (for URDF robot files) alone, for subcommands without the rest.

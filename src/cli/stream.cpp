@@ -4,7 +4,12 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "configuration.hpp"
 #include "errors.hpp"
@@ -214,6 +219,269 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
       ++count;
     }
     out.flush();
+    if (count == 0) std::fputs("moro-cli: note: no configurations read\n", stderr);
+  } catch (...) {
+    out.flush();  // the complete records before the bad one
+    throw;
+  }
+}
+
+namespace {
+// --threads: a block of stdin lines (or --expect records) and what the workers made of them.
+// Lines are copied out of the reader's buffer, which moves on; a block holds at most kBlockLines
+// lines or about kBlockBytes of line text, so memory stays a few blocks per worker.
+constexpr size_t kBlockLines = 128;
+constexpr size_t kBlockBytes = 1 << 18;
+
+struct Block {
+  struct Line {
+    long line = 0;
+    size_t begin = 0, end = 0;  // the line's text in `lines` (not with --expect)
+    std::exception_ptr error;   // found by the reader (a line too long, a read error): thrown
+                                // in its place, after the lines before it
+    ParsedLine parsed;          // --expect: given by the reader; else parsed by the worker
+    Input in;
+    size_t text_end = 0, scratch_end = 0;  // the record's end in work->text / work->scratch
+  };
+  std::vector<Line> lines;
+  size_t used = 0;
+  std::string text;  // the lines' text
+  std::unique_ptr<BlockWork> work;
+  size_t good = 0;           // lines computed; an error stops the block at lines[good]
+  std::exception_ptr error;  // of lines[good] when good < used
+  bool ready = false;        // computed: the writer may read it (guarded by the mutex)
+
+  Line& add(long line) {
+    if (used == lines.size()) lines.emplace_back();
+    Line& l = lines[used++];
+    l.line = line;
+    l.error = nullptr;
+    return l;
+  }
+};
+
+// Workers take submitted blocks in order; the calling thread reads, submits and writes them.
+class BlockPipeline {
+ public:
+  BlockPipeline(int threads, const std::function<void(Block&)>& compute) : compute_(compute) {
+    for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  }
+  ~BlockPipeline() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    todo_cv_.notify_all();
+    for (std::thread& t : workers_) t.join();
+  }
+  void submit(Block* b) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      b->ready = false;
+      todo_.push_back(b);
+    }
+    todo_cv_.notify_one();
+  }
+  // Waits until `b` is computed.
+  void wait(Block* b) {
+    std::unique_lock<std::mutex> lock(m_);
+    done_cv_.wait(lock, [b] { return b->ready; });
+  }
+  bool ready(Block* b) {
+    std::lock_guard<std::mutex> lock(m_);
+    return b->ready;
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      Block* b;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        todo_cv_.wait(lock, [this] { return stop_ || !todo_.empty(); });
+        if (stop_) return;
+        b = todo_.front();
+        todo_.pop_front();
+      }
+      compute_(*b);
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        b->ready = true;
+      }
+      done_cv_.notify_all();
+    }
+  }
+  std::function<void(Block&)> compute_;
+  std::mutex m_;
+  std::condition_variable todo_cv_, done_cv_;
+  std::deque<Block*> todo_;
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
+}  // namespace
+
+void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
+                    Expect* expect, int threads,
+                    const std::function<std::unique_ptr<BlockWork>()>& make_work,
+                    const std::function<void(BlockWork&, size_t, const Input&, std::string_view,
+                                             std::string_view)>& each) {
+  const Validator validate(o, robot, keys);
+  Grammar g;
+  g.qd = keys.qd_size > 0;
+  g.v = keys.v_size > 0;
+  const std::string* file = expect ? &expect->path() : nullptr;
+  // Per worker, for every line of a block in order: parse, validate, compute and format; the
+  // first error ends the block (the lines after it are never reported).
+  auto compute = [&](Block& b) {
+    BlockWork& w = *b.work;
+    w.text.clear();
+    w.scratch.clear();
+    b.good = 0;
+    b.error = nullptr;
+    for (; b.good < b.used; ++b.good) {
+      Block::Line& l = b.lines[b.good];
+      try {
+        if (l.error) std::rethrow_exception(l.error);
+        l.in.line = l.line;
+        l.in.file = file;
+        if (!expect) {
+          const std::string err =
+              parse_line(b.text.data() + l.begin, b.text.data() + l.end, g, l.parsed);
+          if (!err.empty()) throw ConfigError(l.in.where() + ": " + err);
+        }
+        validate(l.parsed, l.in);
+        w.compute(b.good, l.in);
+      } catch (...) {
+        b.error = std::current_exception();
+        return;
+      }
+      l.text_end = w.text.size();
+      l.scratch_end = w.scratch.size();
+    }
+  };
+
+  std::vector<std::unique_ptr<Block>> blocks;  // every block made, at most `limit`
+  std::vector<Block*> free;
+  std::deque<Block*> queued;  // submitted, in input order
+  const size_t limit = 4 * static_cast<size_t>(threads);
+  long count = 0;
+  BlockPipeline pipeline(threads, compute);
+
+  // Writes the oldest submitted block (waiting for it), in order; throws its error.
+  auto write_oldest = [&]() {
+    Block* b = queued.front();
+    pipeline.wait(b);
+    queued.pop_front();
+    size_t text = 0, scratch = 0;
+    for (size_t i = 0; i < b->good; ++i) {
+      const Block::Line& l = b->lines[i];
+      try {
+        each(*b->work, i, l.in, std::string_view(b->work->text).substr(text, l.text_end - text),
+             std::string_view(b->work->scratch).substr(scratch, l.scratch_end - scratch));
+      } catch (...) {
+        out.rollback();
+        throw;
+      }
+      out.commit();
+      ++count;
+      text = l.text_end;
+      scratch = l.scratch_end;
+    }
+    if (b->error) std::rethrow_exception(b->error);
+    b->used = 0;
+    b->text.clear();
+    free.push_back(b);
+  };
+  Block* cur = nullptr;
+  auto current = [&]() -> Block& {
+    if (cur) return *cur;
+    if (free.empty() && blocks.size() < limit) {
+      blocks.push_back(std::make_unique<Block>());
+      blocks.back()->work = make_work();
+      free.push_back(blocks.back().get());
+    }
+    while (free.empty()) write_oldest();
+    cur = free.back();
+    free.pop_back();
+    return *cur;
+  };
+  auto submit = [&]() {
+    if (!cur) return;
+    if (cur->used == 0) {
+      free.push_back(cur);
+    } else {
+      pipeline.submit(cur);
+      queued.push_back(cur);
+    }
+    cur = nullptr;
+    while (!queued.empty() && pipeline.ready(queued.front())) write_oldest();
+  };
+  // Everything read so far goes out (a live pipeline sees each result before the next read).
+  auto drain = [&]() {
+    submit();
+    while (!queued.empty()) write_oldest();
+    out.flush();
+  };
+
+  try {
+    if (expect) {
+      for (;;) {
+        Block& b = current();
+        Block::Line& l = b.add(0);
+        bool more;
+        try {
+          more = expect->next(l.parsed, l.line, keys.qd_size > 0, keys.v_size > 0);
+        } catch (...) {
+          l.error = std::current_exception();
+          break;
+        }
+        if (!more) {
+          --b.used;
+          break;
+        }
+        if (b.used == kBlockLines) submit();
+      }
+      drain();
+      return;
+    }
+    if (reads_stdin(o.robot_path))
+      throw UsageError("ROBOT '" + o.robot_path +
+                       "' reads the robot file from stdin, so configurations cannot come from "
+                       "there too: pass --q=Q");
+    if (isatty(STDIN_FILENO))
+      throw UsageError(
+          "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "
+          "(e.g. printf '0 0 0 0 0 0\\n' | moro-cli jacobian ROBOT)");
+    LineReader reader(STDIN_FILENO, drain);
+    const char* lb;
+    const char* le;
+    bool too_long = false;
+    long lineno = 0;
+    for (;;) {
+      bool more;
+      try {
+        more = reader.next(lb, le, too_long);
+      } catch (...) {
+        current().add(lineno + 1).error = std::current_exception();
+        break;
+      }
+      if (!more) break;
+      ++lineno;
+      if (too_long) {
+        current().add(lineno).error = std::make_exception_ptr(ConfigError(
+            "stdin:" + std::to_string(lineno) + ": expected a configuration, got a line longer " +
+            "than " + std::to_string(kMaxLine) + " bytes"));
+        break;
+      }
+      if (is_comment_or_blank(lb, le)) continue;
+      Block& b = current();
+      Block::Line& l = b.add(lineno);
+      l.begin = b.text.size();
+      b.text.append(lb, le);
+      l.end = b.text.size();
+      if (b.used == kBlockLines || b.text.size() >= kBlockBytes) submit();
+    }
+    drain();
     if (count == 0) std::fputs("moro-cli: note: no configurations read\n", stderr);
   } catch (...) {
     out.flush();  // the complete records before the bad one

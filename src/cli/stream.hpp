@@ -24,14 +24,16 @@
 //   --expect=FILE expect.hpp: for_each_input takes the golden records as its input, and
 //                 run_stream hands each record's JSON text to expect_check (always JSON then);
 //   --summary     run_stream: a tally next to cmd.observe, printed before cmd.finish();
-//   --threads     (to come) run_stream/for_each_input: blocks of lines parsed and computed into one Record
-//                 per worker (compute is const; Records own their workspace), then written,
-//                 committed and observed in input order;
+//   --threads=T   run_stream/for_each_block: blocks of lines are parsed, validated, computed and
+//                 formatted on T workers (compute and write_* are const; each line of a block has
+//                 its own Input and Record), then written, committed and observed in input order
+//                 on the reading thread, so the output, notes and errors do not depend on T;
 //   --frame       not a stream feature: JacobianAt::compute (jacobian_at.hpp), used by every
 //                 Jacobian command, plus its option in the target option group.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -92,12 +94,115 @@ void expect_finish(Expect& e, Output& out);
 void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
                     Expect* expect, const std::function<void(const Input&)>& each);
 
+// --threads: the per-block half of run_stream, one per block of lines (reused from block to
+// block). compute(i, in) computes and formats the block's line i, appending its record text
+// (JSON or table) to `text` and, with a summary of a table, its JSON to `scratch`.
+class BlockWork {
+ public:
+  virtual ~BlockWork() = default;
+  virtual void compute(size_t i, const Input& in) = 0;
+  std::string text, scratch;
+};
+
+// for_each_input on `threads` (>= 2) workers: stdin lines (or --expect records) go in blocks to
+// workers, which call BlockWork::compute for each; then `each(work, i, in, text, scratch)` runs on
+// the calling thread for every record in input order (text/scratch: what compute(i) appended)
+// and commits what it appended to `out`. Errors, flushing (before a read that would wait) and the
+// "no configurations read" note are those of for_each_input: a bad line's error is thrown once
+// every record before it is written; nothing after it is. Memory: a few blocks per worker.
+void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
+                    Expect* expect, int threads,
+                    const std::function<std::unique_ptr<BlockWork>()>& make_work,
+                    const std::function<void(BlockWork&, size_t, const Input&, std::string_view,
+                                             std::string_view)>& each);
+
 // "robot: NAME (n joints)   q = [...]" with round-trip digits (or --precision), "(deg)" and the
 // stdin line; then "note: q2 outside its limits" where that applies.
 std::string table_header(const Robot& robot, const CommonOptions& o, const Input& in);
 
+// One block's Records (one per line, made on first use) and how a record is formatted.
+template <class Cmd>
+class StreamBlockWork : public BlockWork {
+ public:
+  using Record = typename Cmd::Record;
+  StreamBlockWork(const Cmd& cmd, const CommonOptions& o, const Robot& robot, bool json,
+                  bool json_to_scratch, bool table)
+      : cmd_(cmd),
+        o_(o),
+        robot_(robot),
+        json_(json || json_to_scratch),
+        table_(table),
+        w_(json_to_scratch ? scratch : text, o.precision) {}
+
+  void compute(size_t i, const Input& in) override {
+    if (records_.size() <= i) records_.resize(i + 1);
+    if (!records_[i]) records_[i].reset(new Record(cmd_.make_record()));  // may be immovable
+    Record& r = *records_[i];
+    cmd_.compute(in, r);
+    if (json_) {
+      w_.begin_object().key("q").vector(in.given);
+      cmd_.write_json(in, r, w_);
+      if (!in.outside_limits.empty()) w_.key("outside_limits").integers(in.outside_limits);
+      w_.end_object().end_line();
+    }
+    if (table_) {
+      text += table_header(robot_, o_, in);
+      cmd_.write_table(in, r, text);
+    }
+  }
+  const Record& record(size_t i) const { return *records_[i]; }
+
+ private:
+  const Cmd& cmd_;
+  const CommonOptions& o_;
+  const Robot& robot_;
+  bool json_, table_;
+  JsonWriter w_;
+  std::vector<std::unique_ptr<Record>> records_;
+};
+
+template <class Cmd>
+void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, int threads) {
+  Output out;
+  const std::shared_ptr<Expect> expect = open_expect(o);
+  const bool json = expect || o.fmt() != Format::Table;
+  Summary summary(o, json);
+  std::optional<CsvWriter> csv;
+  if (o.fmt() == Format::Csv && !expect) csv.emplace();
+  const bool table = !json && summary.records();
+  bool first = true;
+  const Cmd& c = cmd;
+  for_each_block(
+      o, robot, cmd.keys(), out, expect.get(), threads,
+      [&]() -> std::unique_ptr<BlockWork> {
+        return std::make_unique<StreamBlockWork<Cmd>>(c, o, robot, json && summary.records(),
+                                                      summary.to_scratch(), table);
+      },
+      [&](BlockWork& work, size_t i, const Input& in, std::string_view text,
+          std::string_view scratch) {
+        std::string& s = out.buffer();
+        const size_t start = s.size();
+        if (table && first) s += cmd.table_preamble();
+        first = false;
+        s.append(text);
+        if (json && summary.records()) {
+          if (expect) expect_check(*expect, s, start);
+          if (csv) csv->convert(s, start, in.line);
+        }
+        if (summary.on())
+          summary.add(summary.to_scratch() ? scratch : std::string_view(s).substr(start), in.line);
+        cmd.observe(in, static_cast<StreamBlockWork<Cmd>&>(work).record(i));
+      });
+  summary.finish(out, o.precision);
+  if (expect) expect_finish(*expect, out);
+  cmd.finish();
+}
+
 template <class Cmd>
 void run_stream(const CommonOptions& o, const Robot& robot, Cmd& cmd) {
+  // One configuration (--q) has nothing to share out.
+  const int threads = o.q.empty() ? o.stream_threads() : 1;
+  if (threads > 1) return run_stream_threads(o, robot, cmd, threads);
   Output out;
   JsonWriter w(out.buffer(), o.precision);
   const std::shared_ptr<Expect> expect = open_expect(o);  // refuses --summary with --expect
