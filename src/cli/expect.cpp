@@ -108,7 +108,8 @@ bool Expect::next(ParsedLine& p, long& line, bool with_qd, bool with_v) {
 }
 
 void Expect::check(std::string& out, size_t from) {
-  const JsonRecord& want = records_[next_ - 1];
+  // The records are checked in order, after next() gave them (with --threads, some lines ahead).
+  const JsonRecord& want = records_[checked_++];
   const json got = json::parse(out.begin() + static_cast<std::ptrdiff_t>(from), out.end());
   out.resize(from);
   report_.add(path_ + ":" + std::to_string(want.line), want.line,

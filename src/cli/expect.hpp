@@ -39,8 +39,9 @@ class Expect {
   bool next(ParsedLine& p, long& line, bool with_qd, bool with_v);
   const std::string& path() const { return path_; }
 
-  // The record just written at out[from..] is compared with the golden one and replaced there by
-  // its report block (nothing when they agree).
+  // The record just written at out[from..] is compared with the next golden one not yet checked
+  // (records are checked in order) and replaced there by its report block (nothing when they
+  // agree).
   void check(std::string& out, size_t from);
 
   // Writes the summary; throws CheckFailed when a record differs.
@@ -51,7 +52,8 @@ class Expect {
   std::string path_;
   Tolerance tol_;
   std::vector<JsonRecord> records_;
-  size_t next_ = 0;
+  size_t next_ = 0;     // the record next() gives
+  size_t checked_ = 0;  // the record check() compares with
   CompareReport report_;
 };
 
