@@ -183,7 +183,14 @@ struct RankCmd : StreamHooks {
     out += "\n";
   }
 
-  void observe(const Input& in, const Record& r) { thresholds.observe(in, r.a, r.violations); }
+  struct Observation {
+    Violations violations = 0;
+    Thresholds::Measures m;
+  };
+  Observation observation(const Input&, const Record& r) const {
+    return r.violations ? Observation{r.violations, Thresholds::measures(r.a)} : Observation{};
+  }
+  void observe(const Input& in, const Observation& o) { thresholds.observe(in, o.m, o.violations); }
   void finish() const { thresholds.finish("rank"); }
 };
 }  // namespace

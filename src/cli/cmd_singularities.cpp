@@ -155,10 +155,22 @@ struct Check : StreamHooks {
     out += "\n";
   }
 
-  void observe(const Input& in, const Record& rec) {
-    thresholds.observe(in, rec.a, rec.violations);
+  struct Observation {
+    Violations violations = 0;
+    Thresholds::Measures m;
+    bool singular = false;
+  };
+  Observation observation(const Input&, const Record& rec) const {
+    Observation o;
+    o.violations = rec.violations;
+    if (rec.violations) o.m = Thresholds::measures(rec.a);
+    o.singular = rec.r.singular;
+    return o;
+  }
+  void observe(const Input& in, const Observation& o) {
+    thresholds.observe(in, o.m, o.violations);
     ++total;
-    if (rec.r.singular) ++singular;
+    if (o.singular) ++singular;
   }
 
   void finish() {

@@ -245,9 +245,15 @@ struct VelocityIkCmd : StreamHooks {
            "): " + (smin ? small_number(*smin, p) : std::string("none")) + "\n\n";
   }
 
-  void observe(const Input& in, const Record& r) {
-    if (r.representation_singular()) return;  // no solve, not counted as unreachable
-    if (!r.ik.within_tol && unreachable++ == 0) first_line = in.line;
+  struct Observation {
+    bool unreachable = false;
+  };
+  Observation observation(const Input&, const Record& r) const {
+    // A singular representation has no solve: not counted as unreachable.
+    return {!r.representation_singular() && !r.ik.within_tol};
+  }
+  void observe(const Input& in, const Observation& o) {
+    if (o.unreachable && unreachable++ == 0) first_line = in.line;
   }
 
   void finish() {

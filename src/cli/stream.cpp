@@ -260,11 +260,12 @@ struct Block {
   }
 };
 
-// Workers take submitted blocks in order; the calling thread reads, submits and writes them.
+// Workers 1 .. threads-1 take submitted blocks in order; the calling thread (worker 0) reads,
+// submits and writes them, and computes the oldest waiting block itself rather than wait.
 class BlockPipeline {
  public:
-  BlockPipeline(int threads, const std::function<void(Block&)>& compute) : compute_(compute) {
-    for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  BlockPipeline(int threads, const std::function<void(Block&, int)>& compute) : compute_(compute) {
+    for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
   }
   ~BlockPipeline() {
     {
@@ -282,10 +283,21 @@ class BlockPipeline {
     }
     todo_cv_.notify_one();
   }
-  // Waits until `b` is computed.
+  // Returns once `b` is computed, computing waiting blocks meanwhile.
   void wait(Block* b) {
     std::unique_lock<std::mutex> lock(m_);
-    done_cv_.wait(lock, [b] { return b->ready; });
+    while (!b->ready) {
+      if (todo_.empty()) {
+        done_cv_.wait(lock);
+        continue;
+      }
+      Block* t = todo_.front();
+      todo_.pop_front();
+      lock.unlock();
+      compute_(*t, 0);
+      lock.lock();
+      t->ready = true;
+    }
   }
   bool ready(Block* b) {
     std::lock_guard<std::mutex> lock(m_);
@@ -293,7 +305,7 @@ class BlockPipeline {
   }
 
  private:
-  void work() {
+  void work(int worker) {
     for (;;) {
       Block* b;
       {
@@ -303,7 +315,7 @@ class BlockPipeline {
         b = todo_.front();
         todo_.pop_front();
       }
-      compute_(*b);
+      compute_(*b, worker);
       {
         std::lock_guard<std::mutex> lock(m_);
         b->ready = true;
@@ -311,7 +323,7 @@ class BlockPipeline {
       done_cv_.notify_all();
     }
   }
-  std::function<void(Block&)> compute_;
+  std::function<void(Block&, int)> compute_;
   std::mutex m_;
   std::condition_variable todo_cv_, done_cv_;
   std::deque<Block*> todo_;
@@ -332,7 +344,7 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
   const std::string* file = expect ? &expect->path() : nullptr;
   // Per worker, for every line of a block in order: parse, validate, compute and format; the
   // first error ends the block (the lines after it are never reported).
-  auto compute = [&](Block& b) {
+  auto compute = [&](Block& b, int worker) {
     BlockWork& w = *b.work;
     w.text.clear();
     w.scratch.clear();
@@ -350,7 +362,7 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
           if (!err.empty()) throw ConfigError(l.in.where() + ": " + err);
         }
         validate(l.parsed, l.in);
-        w.compute(b.good, l.in);
+        w.compute(b.good, l.in, worker);
       } catch (...) {
         b.error = std::current_exception();
         return;

@@ -11,7 +11,10 @@
 //     // optional (StreamHooks has no-op defaults):
 //     InputKeys keys() const;             // per-record "qd"/"v" a JSON line may carry
 //     std::string table_preamble() const; // once per run, before the first table record
-//     void observe(const Input&, const Record&);  // in input order, after the record is written
+//     struct Observation {...};           // what observe needs of a record (small: with
+//     Observation observation(const Input&, const Record&) const;  // --threads, one per line
+//     void observe(const Input&, const Observation&);  // in flight), in input order, after the
+//                                                      // record is written
 //     void finish();                      // after the last record (checks such as --fail-if-...)
 //   };
 //
@@ -76,8 +79,12 @@ struct InputKeys {
 struct StreamHooks {
   InputKeys keys() const { return {}; }
   std::string table_preamble() const { return ""; }
+  struct Observation {};
   template <class Record>
-  void observe(const Input&, const Record&) {}
+  Observation observation(const Input&, const Record&) const {
+    return {};
+  }
+  void observe(const Input&, const Observation&) {}
   void finish() {}
 };
 
@@ -100,11 +107,13 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
 class BlockWork {
  public:
   virtual ~BlockWork() = default;
-  virtual void compute(size_t i, const Input& in) = 0;
+  // On thread `worker` (0 .. threads-1; the calling thread is 0), which owns one Record.
+  virtual void compute(size_t i, const Input& in, int worker) = 0;
   std::string text, scratch;
 };
 
-// for_each_input on `threads` (>= 2) workers: stdin lines (or --expect records) go in blocks to
+// for_each_input on `threads` (>= 2) threads, the calling one included (it reads and writes, and
+// computes blocks while it would wait): stdin lines (or --expect records) go in blocks to
 // workers, which call BlockWork::compute for each; then `each(work, i, in, text, scratch)` runs on
 // the calling thread for every record in input order (text/scratch: what compute(i) appended)
 // and commits what it appended to `out`. Errors, flushing (before a read that would wait) and the
@@ -120,24 +129,27 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
 // stdin line; then "note: q2 outside its limits" where that applies.
 std::string table_header(const Robot& robot, const CommonOptions& o, const Input& in);
 
-// One block's Records (one per line, made on first use) and how a record is formatted.
+// One block's records as text, and their Observations; the Records are one per worker (hot in
+// its cache), shared by every block.
 template <class Cmd>
 class StreamBlockWork : public BlockWork {
  public:
   using Record = typename Cmd::Record;
-  StreamBlockWork(const Cmd& cmd, const CommonOptions& o, const Robot& robot, bool json,
-                  bool json_to_scratch, bool table)
+  using Records = std::vector<std::unique_ptr<Record>>;  // per worker, made on first use
+  StreamBlockWork(const Cmd& cmd, const CommonOptions& o, const Robot& robot, Records& records,
+                  bool json, bool json_to_scratch, bool table)
       : cmd_(cmd),
         o_(o),
         robot_(robot),
+        records_(records),
         json_(json || json_to_scratch),
         table_(table),
         w_(json_to_scratch ? scratch : text, o.precision) {}
 
-  void compute(size_t i, const Input& in) override {
-    if (records_.size() <= i) records_.resize(i + 1);
-    if (!records_[i]) records_[i].reset(new Record(cmd_.make_record()));  // may be immovable
-    Record& r = *records_[i];
+  void compute(size_t i, const Input& in, int worker) override {
+    std::unique_ptr<Record>& slot = records_[static_cast<size_t>(worker)];
+    if (!slot) slot.reset(new Record(cmd_.make_record()));  // Records may be immovable
+    Record& r = *slot;
     cmd_.compute(in, r);
     if (json_) {
       w_.begin_object().key("q").vector(in.given);
@@ -149,16 +161,19 @@ class StreamBlockWork : public BlockWork {
       text += table_header(robot_, o_, in);
       cmd_.write_table(in, r, text);
     }
+    if (observations_.size() <= i) observations_.resize(i + 1);
+    observations_[i] = cmd_.observation(in, r);
   }
-  const Record& record(size_t i) const { return *records_[i]; }
+  const typename Cmd::Observation& observation(size_t i) const { return observations_[i]; }
 
  private:
   const Cmd& cmd_;
   const CommonOptions& o_;
   const Robot& robot_;
+  Records& records_;
   bool json_, table_;
   JsonWriter w_;
-  std::vector<std::unique_ptr<Record>> records_;
+  std::vector<typename Cmd::Observation> observations_;
 };
 
 template <class Cmd>
@@ -172,11 +187,12 @@ void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, in
   const bool table = !json && summary.records();
   bool first = true;
   const Cmd& c = cmd;
+  typename StreamBlockWork<Cmd>::Records records(static_cast<size_t>(threads));
   for_each_block(
       o, robot, cmd.keys(), out, expect.get(), threads,
       [&]() -> std::unique_ptr<BlockWork> {
-        return std::make_unique<StreamBlockWork<Cmd>>(c, o, robot, json && summary.records(),
-                                                      summary.to_scratch(), table);
+        return std::make_unique<StreamBlockWork<Cmd>>(
+            c, o, robot, records, json && summary.records(), summary.to_scratch(), table);
       },
       [&](BlockWork& work, size_t i, const Input& in, std::string_view text,
           std::string_view scratch) {
@@ -191,7 +207,7 @@ void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, in
         }
         if (summary.on())
           summary.add(summary.to_scratch() ? scratch : std::string_view(s).substr(start), in.line);
-        cmd.observe(in, static_cast<StreamBlockWork<Cmd>&>(work).record(i));
+        cmd.observe(in, static_cast<StreamBlockWork<Cmd>&>(work).observation(i));
       });
   summary.finish(out, o.precision);
   if (expect) expect_finish(*expect, out);
@@ -236,7 +252,7 @@ void run_stream(const CommonOptions& o, const Robot& robot, Cmd& cmd) {
       summary.add(summary.to_scratch() ? std::string_view(summary.scratch())
                                        : std::string_view(out.buffer()).substr(start),
                   in.line);
-    cmd.observe(in, record);
+    cmd.observe(in, cmd.observation(in, record));
   });
   summary.finish(out, o.precision);
   if (expect) expect_finish(*expect, out);

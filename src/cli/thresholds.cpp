@@ -82,8 +82,11 @@ void Thresholds::write_json(JsonWriter& w, Violations v) const {
   w.end_array();
 }
 
-std::string Thresholds::describe(const TaskAnalysis& a, Violations v, bool with_option,
-                                 int p) const {
+Thresholds::Measures Thresholds::measures(const TaskAnalysis& a) {
+  return {a.condition(), a.sigma_min(), a.manipulability()};
+}
+
+std::string Thresholds::describe(const Measures& a, Violations v, bool with_option, int p) const {
   std::string s;
   auto add = [&](const char* what, const std::string& value, const char* op, int i,
                  const std::string& limit) {
@@ -93,27 +96,27 @@ std::string Thresholds::describe(const TaskAnalysis& a, Violations v, bool with_
     s += with_option ? "--" + std::string(kNames[i]) + "=" + limit : limit + ")";
   };
   if (v & kMaxCondition) {
-    const std::optional<double> c = a.condition();
+    const std::optional<double> c = a.condition;
     add("condition", c ? number(*c, p) : "inf", ">", 0, text_.max_condition);
   }
   if (v & kMinSigma) {
-    const std::optional<double> sm = a.sigma_min();
+    const std::optional<double> sm = a.sigma_min;
     add("sigma_min", sm ? number(*sm, p) : "none", "<", 1, text_.min_sigma);
   }
   if (v & kMinManipulability)
-    add("manipulability", number(a.manipulability(), p), "<", 2, text_.min_manipulability);
+    add("manipulability", number(a.manipulability, p), "<", 2, text_.min_manipulability);
   return s;
 }
 
 std::string Thresholds::table_line(const TaskAnalysis& a, Violations v, int precision) const {
   if (!any()) return "";
-  return "violations: " + (v ? describe(a, v, false, precision > 0 ? precision : 6) : "none") +
-         "\n";
+  return "violations: " +
+         (v ? describe(measures(a), v, false, precision > 0 ? precision : 6) : "none") + "\n";
 }
 
-void Thresholds::observe(const Input& in, const TaskAnalysis& a, Violations v) {
+void Thresholds::observe(const Input& in, const Measures& m, Violations v) {
   if (!v) return;
-  if (violating_++ == 0) first_ = in.where() + ": " + describe(a, v, true, 6);
+  if (violating_++ == 0) first_ = in.where() + ": " + describe(m, v, true, 6);
 }
 
 void Thresholds::finish(const std::string& command) const {

@@ -36,15 +36,25 @@ class Thresholds {
   // "violations: none" / "violations: max-condition (condition 31.2 > 30), ..." when a limit was
   // given.
   std::string table_line(const TaskAnalysis& a, Violations v, int precision) const;
+  // What observe reads of an analysis: condition (none: infinite), sigma_min, manipulability.
+  // Small, so that a stream computed ahead on threads keeps one per record, not the analysis.
+  struct Measures {
+    std::optional<double> condition, sigma_min;
+    double manipulability = 0;
+  };
+  static Measures measures(const TaskAnalysis& a);
   // Counts violating records and remembers the first (call in input order).
-  void observe(const Input& in, const TaskAnalysis& a, Violations v);
+  void observe(const Input& in, const TaskAnalysis& a, Violations v) {
+    observe(in, measures(a), v);
+  }
+  void observe(const Input& in, const Measures& m, Violations v);
   // With --fail-on-violation and a violation: throws CheckFailed naming the first violating
   // line, e.g. "rank: stdin:17: condition 31.2 > --max-condition=30 (first of 42 violating
   // configurations)".
   void finish(const std::string& command) const;
 
  private:
-  std::string describe(const TaskAnalysis& a, Violations v, bool with_option, int p) const;
+  std::string describe(const Measures& m, Violations v, bool with_option, int p) const;
   std::optional<double> max_condition_, min_sigma_, min_manipulability_;
   ThresholdOptions text_;
   long violating_ = 0;
