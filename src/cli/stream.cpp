@@ -464,7 +464,16 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
       throw UsageError(
           "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "
           "(e.g. printf '0 0 0 0 0 0\\n' | moro-cli jacobian ROBOT)");
-    LineReader reader(STDIN_FILENO, drain);
+    // An error the idle drain throws is a bad line's, to pass on as it is, not a read error.
+    bool drain_failed = false;
+    LineReader reader(STDIN_FILENO, [&] {
+      try {
+        drain();
+      } catch (...) {
+        drain_failed = true;
+        throw;
+      }
+    });
     const char* lb;
     const char* le;
     bool too_long = false;
@@ -474,6 +483,7 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
       try {
         more = reader.next(lb, le, too_long);
       } catch (...) {
+        if (drain_failed) throw;
         current().add(lineno + 1).error = std::current_exception();
         break;
       }

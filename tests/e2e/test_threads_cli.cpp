@@ -212,6 +212,47 @@ TEST(ThreadsCli, BadThreadCountsAreUsageErrors) {
   }
 }
 
+// A bad line among lines that arrived together, with stdin left open (the tool writes what it
+// has read before reading on): the records before it, its error, and the exit at once.
+TEST(ThreadsCli, ABadLineInALivePipeline) {
+  std::vector<std::vector<double>> configs;
+  const std::string input = stream(9, 2, &configs) + "0.5 x\n" + stream(300, 2);
+  int in[2], out[2];
+  ASSERT_EQ(pipe(in), 0);
+  ASSERT_EQ(pipe(out), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    dup2(in[0], 0);
+    dup2(out[1], 1);
+    for (int fd : {in[0], in[1], out[0], out[1]}) close(fd);
+    std::string exe = MORO_CLI, cmd = "jacobian", robot = k2R, fmt = "--format=json",
+                threads = "--threads=2";
+    char* argv[] = {exe.data(), cmd.data(), robot.data(), fmt.data(), threads.data(), nullptr};
+    execv(exe.c_str(), argv);
+    _exit(127);
+  }
+  close(in[0]);
+  close(out[1]);
+  signal(SIGPIPE, SIG_IGN);
+  ASSERT_EQ(write(in[1], input.data(), input.size()), static_cast<ssize_t>(input.size()));
+  std::string got;
+  char buf[4096];
+  pollfd p{out[0], POLLIN, 0};
+  while (poll(&p, 1, 10000) > 0) {  // until the tool exits (stdout closes), 10 s at most
+    const ssize_t n = read(out[0], buf, sizeof buf);
+    if (n <= 0) break;
+    got.append(buf, static_cast<size_t>(n));
+  }
+  close(in[1]);
+  close(out[0]);
+  int status = 0;
+  kill(pid, SIGKILL);  // in case it hangs; harmless once it has exited
+  waitpid(pid, &status, 0);
+  EXPECT_EQ(echoed_q(got), configs);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 4) << status;
+}
+
 // A live pipeline with two workers: the first record arrives while stdin is still open.
 TEST(ThreadsCli, ResultsFlowBeforeTheInputEnds) {
   int in[2], out[2];
