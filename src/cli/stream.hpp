@@ -28,9 +28,10 @@
 //                 run_stream hands each record's JSON text to expect_check (always JSON then);
 //   --summary     run_stream: a tally next to cmd.observe, printed before cmd.finish();
 //   --threads=T   run_stream/for_each_block: blocks of lines are parsed, validated, computed and
-//                 formatted on T workers (compute and write_* are const; each line of a block has
-//                 its own Input and Record), then written, committed and observed in input order
-//                 on the reading thread, so the output, notes and errors do not depend on T;
+//                 formatted on T threads (compute and write_* are const; each line has its own
+//                 Input and Observation, each thread its own Record), then written, committed and
+//                 observed in input order by the reading thread, so the output, notes and errors
+//                 do not depend on T;
 //   --frame       not a stream feature: JacobianAt::compute (jacobian_at.hpp), used by every
 //                 Jacobian command, plus its option in the target option group.
 #pragma once
@@ -102,8 +103,8 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
                     Expect* expect, const std::function<void(const Input&)>& each);
 
 // --threads: the per-block half of run_stream, one per block of lines (reused from block to
-// block). compute(i, in) computes and formats the block's line i, appending its record text
-// (JSON or table) to `text` and, with a summary of a table, its JSON to `scratch`.
+// block). compute(i, in, worker) computes and formats the block's line i, appending its record
+// text (JSON or table) to `text` and, with a summary of a table, its JSON to `scratch`.
 class BlockWork {
  public:
   virtual ~BlockWork() = default;
