@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "colour.hpp"
 #include "common_options.hpp"
 #include "csv_writer.hpp"
 #include "json_writer.hpp"
@@ -189,6 +190,7 @@ void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, in
   bool first = true;
   const Cmd& c = cmd;
   typename StreamBlockWork<Cmd>::Records records(static_cast<size_t>(threads));
+  colour::enabled();  // decided once, on this thread: the workers only read it (tables)
   for_each_block(
       o, robot, cmd.keys(), out, expect.get(), threads,
       [&]() -> std::unique_ptr<BlockWork> {
