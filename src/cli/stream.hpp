@@ -11,7 +11,10 @@
 //     // optional (StreamHooks has no-op defaults):
 //     InputKeys keys() const;             // per-record "qd"/"v" a JSON line may carry
 //     std::string table_preamble() const; // once per run, before the first table record
-//     void observe(const Input&, const Record&);  // in input order, after the record is written
+//     struct Observation {...};           // what observe needs of a record (small: with
+//     Observation observation(const Input&, const Record&) const;  // --threads, one per line
+//     void observe(const Input&, const Observation&);  // in flight), in input order, after the
+//                                                      // record is written
 //     void finish();                      // after the last record (checks such as --fail-if-...)
 //   };
 //
@@ -24,20 +27,24 @@
 //   --expect=FILE expect.hpp: for_each_input takes the golden records as its input, and
 //                 run_stream hands each record's JSON text to expect_check (always JSON then);
 //   --summary     run_stream: a tally next to cmd.observe, printed before cmd.finish();
-//   --threads     (to come) run_stream/for_each_input: blocks of lines parsed and computed into one Record
-//                 per worker (compute is const; Records own their workspace), then written,
-//                 committed and observed in input order;
+//   --threads=T   run_stream/for_each_block: blocks of lines are parsed, validated, computed and
+//                 formatted on T threads (compute and write_* are const; each line has its own
+//                 Input and Observation, each thread its own Record), then written, committed and
+//                 observed in input order by the reading thread, so the output, notes and errors
+//                 do not depend on T;
 //   --frame       not a stream feature: JacobianAt::compute (jacobian_at.hpp), used by every
 //                 Jacobian command, plus its option in the target option group.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "colour.hpp"
 #include "common_options.hpp"
 #include "csv_writer.hpp"
 #include "json_writer.hpp"
@@ -74,8 +81,12 @@ struct InputKeys {
 struct StreamHooks {
   InputKeys keys() const { return {}; }
   std::string table_preamble() const { return ""; }
+  struct Observation {};
   template <class Record>
-  void observe(const Input&, const Record&) {}
+  Observation observation(const Input&, const Record&) const {
+    return {};
+  }
+  void observe(const Input&, const Observation&) {}
   void finish() {}
 };
 
@@ -92,12 +103,125 @@ void expect_finish(Expect& e, Output& out);
 void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
                     Expect* expect, const std::function<void(const Input&)>& each);
 
+// --threads: the per-block half of run_stream, one per block of lines (reused from block to
+// block). compute(i, in, worker) computes and formats the block's line i, appending its record
+// text (JSON or table) to `text` and, with a summary of a table, its JSON to `scratch`.
+class BlockWork {
+ public:
+  virtual ~BlockWork() = default;
+  // On thread `worker` (0 .. threads-1; the calling thread is 0), which owns one Record.
+  virtual void compute(size_t i, const Input& in, int worker) = 0;
+  std::string text, scratch;
+};
+
+// for_each_input on `threads` (>= 2) threads, the calling one included (it reads and writes, and
+// computes blocks while it would wait): stdin lines (or --expect records) go in blocks to
+// workers, which call BlockWork::compute for each; then `each(work, i, in, text, scratch)` runs on
+// the calling thread for every record in input order (text/scratch: what compute(i) appended)
+// and commits what it appended to `out`. Errors, flushing (before a read that would wait) and the
+// "no configurations read" note are those of for_each_input: a bad line's error is thrown once
+// every record before it is written; nothing after it is. Memory: a few blocks per worker.
+void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
+                    Expect* expect, int threads,
+                    const std::function<std::unique_ptr<BlockWork>()>& make_work,
+                    const std::function<void(BlockWork&, size_t, const Input&, std::string_view,
+                                             std::string_view)>& each);
+
 // "robot: NAME (n joints)   q = [...]" with round-trip digits (or --precision), "(deg)" and the
 // stdin line; then "note: q2 outside its limits" where that applies.
 std::string table_header(const Robot& robot, const CommonOptions& o, const Input& in);
 
+// One block's records as text, and their Observations; the Records are one per worker (hot in
+// its cache), shared by every block.
+template <class Cmd>
+class StreamBlockWork : public BlockWork {
+ public:
+  using Record = typename Cmd::Record;
+  using Records = std::vector<std::unique_ptr<Record>>;  // per worker, made on first use
+  StreamBlockWork(const Cmd& cmd, const CommonOptions& o, const Robot& robot, Records& records,
+                  bool json, bool json_to_scratch, bool table)
+      : cmd_(cmd),
+        o_(o),
+        robot_(robot),
+        records_(records),
+        json_(json || json_to_scratch),
+        table_(table),
+        w_(json_to_scratch ? scratch : text, o.precision) {}
+
+  void compute(size_t i, const Input& in, int worker) override {
+    std::unique_ptr<Record>& slot = records_[static_cast<size_t>(worker)];
+    if (!slot) slot.reset(new Record(cmd_.make_record()));  // Records may be immovable
+    Record& r = *slot;
+    cmd_.compute(in, r);
+    if (json_) {
+      w_.begin_object().key("q").vector(in.given);
+      cmd_.write_json(in, r, w_);
+      if (!in.outside_limits.empty()) w_.key("outside_limits").integers(in.outside_limits);
+      w_.end_object().end_line();
+    }
+    if (table_) {
+      text += table_header(robot_, o_, in);
+      cmd_.write_table(in, r, text);
+    }
+    if (observations_.size() <= i) observations_.resize(i + 1);
+    observations_[i] = cmd_.observation(in, r);
+  }
+  const typename Cmd::Observation& observation(size_t i) const { return observations_[i]; }
+
+ private:
+  const Cmd& cmd_;
+  const CommonOptions& o_;
+  const Robot& robot_;
+  Records& records_;
+  bool json_, table_;
+  JsonWriter w_;
+  std::vector<typename Cmd::Observation> observations_;
+};
+
+template <class Cmd>
+void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, int threads) {
+  Output out;
+  const std::shared_ptr<Expect> expect = open_expect(o);
+  const bool json = expect || o.fmt() != Format::Table;
+  Summary summary(o, json);
+  std::optional<CsvWriter> csv;
+  if (o.fmt() == Format::Csv && !expect) csv.emplace();
+  const bool table = !json && summary.records();
+  bool first = true;
+  const Cmd& c = cmd;
+  typename StreamBlockWork<Cmd>::Records records(static_cast<size_t>(threads));
+  colour::enabled();  // decided once, on this thread: the workers only read it (tables)
+  for_each_block(
+      o, robot, cmd.keys(), out, expect.get(), threads,
+      [&]() -> std::unique_ptr<BlockWork> {
+        return std::make_unique<StreamBlockWork<Cmd>>(
+            c, o, robot, records, json && summary.records(), summary.to_scratch(), table);
+      },
+      [&](BlockWork& work, size_t i, const Input& in, std::string_view text,
+          std::string_view scratch) {
+        std::string& s = out.buffer();
+        const size_t start = s.size();
+        if (table && first) s += cmd.table_preamble();
+        first = false;
+        s.append(text);
+        if (json && summary.records()) {
+          if (expect) expect_check(*expect, s, start);
+          if (csv) csv->convert(s, start, in.line);
+        }
+        if (summary.on())
+          summary.add(summary.to_scratch() ? scratch : std::string_view(s).substr(start), in.line);
+        cmd.observe(in, static_cast<StreamBlockWork<Cmd>&>(work).observation(i));
+      });
+  summary.finish(out, o.precision);
+  if (expect) expect_finish(*expect, out);
+  cmd.finish();
+}
+
 template <class Cmd>
 void run_stream(const CommonOptions& o, const Robot& robot, Cmd& cmd) {
+  // One configuration (--q) has nothing to share out.
+  const int threads = o.q.empty() ? o.stream_threads() : 1;
+  if (threads > 1) return run_stream_threads(o, robot, cmd, threads);
   Output out;
   JsonWriter w(out.buffer(), o.precision);
   const std::shared_ptr<Expect> expect = open_expect(o);  // refuses --summary with --expect
@@ -131,7 +255,7 @@ void run_stream(const CommonOptions& o, const Robot& robot, Cmd& cmd) {
       summary.add(summary.to_scratch() ? std::string_view(summary.scratch())
                                        : std::string_view(out.buffer()).substr(start),
                   in.line);
-    cmd.observe(in, record);
+    cmd.observe(in, cmd.observation(in, record));
   });
   summary.finish(out, o.precision);
   if (expect) expect_finish(*expect, out);
