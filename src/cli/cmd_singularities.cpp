@@ -27,6 +27,7 @@ struct SingularityCliOptions : AnalysisOptions {
   bool timing = false;
   bool verbose = false;
   ThresholdOptions thresholds;
+  const CLI::Option* threads = nullptr;  // --threads (common options): given or not
 };
 
 // The geometric facts shown by default: the most characteristic few (the library ranks them).
@@ -293,6 +294,9 @@ void run_search(const SingularityCliOptions& o) {
   so.singularity = singularity_options(robot, o);
   so.samples = o.samples;
   so.seed = o.seed;
+  // The search's result does not depend on its thread count, so it uses every core unless
+  // --threads says otherwise (a stream's default is 1: a short stream should not start threads).
+  so.threads = o.threads && o.threads->count() > 0 ? o.common.threads : 0;
   so.progress = terminal_progress("searching");
   const auto t0 = std::chrono::steady_clock::now();
   const SearchResult r = search_singularities(robot, so);
@@ -386,6 +390,7 @@ void add_singularities(CLI::App& app, Registry& registry) {
   sub->add_flag("--fail-if-singular", o->fail_if_singular,
                 "exit 1 if a configuration is singular (with --search: if any family is found)");
   add_threshold_options(sub, o->thresholds);
+  o->threads = sub->get_option_no_throw("--threads");
   sub->add_flag("--verbose", o->verbose,
                 "--search: list every geometric fact of a family (default: the 3 most telling; "
                 "JSON adds geometry_all)");
