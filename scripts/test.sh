@@ -18,8 +18,6 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 scripts/test_install.sh build
 
 if [[ "${1:-}" != "--no-sanitize" ]]; then
-  # Instrumented: libmoro, the front end and the helpers; the test files themselves are not
-  # (tests/CMakeLists.txt), which halves this build's compile time.
   # -O1: Eigen at -O0 makes the sanitized suite several times slower for no extra checking.
   # No -g: sanitizer reports still name the functions (from the symbol table), and the 130 MB
   # test binaries that line tables make cost CI minutes to write and link. For file:line in a

@@ -37,15 +37,6 @@ if(MORO_BUILD_UNIT_TESTS)
   # code is built at -O1: the code under test keeps the build type's flags.
   set_target_properties(moro_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   target_compile_options(moro_unit_tests PRIVATE -O1)
-  if(MORO_SANITIZE)
-    # The code under test (libmoro, the front end, the helpers' sources) is instrumented; the
-    # test files themselves are not: instrumenting gtest's and Eigen's templates in them doubled
-    # the sanitizer build's compile time, which CI pays on every run. The tests still link the
-    # sanitizer runtimes and fail on any report from the code they call.
-    target_compile_options(moro_unit_tests PRIVATE -fno-sanitize=all)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
-                                PROPERTIES COMPILE_OPTIONS "-fsanitize=address,undefined")
-  endif()
 endif()
 
 # End-to-end tests run the built moro-cli as a user would.
@@ -64,10 +55,6 @@ if(MORO_E2E_TESTS)
   set_target_properties(moro_e2e_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   set_source_files_properties(e2e/run_cli.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_options(moro_e2e_tests PRIVATE -O1)
-  if(MORO_SANITIZE)
-    # A driver of the instrumented moro-cli: nothing of its own to check.
-    target_compile_options(moro_e2e_tests PRIVATE -fno-sanitize=all)
-  endif()
 endif()
 
 # numpy is the independent oracle of the map and sweep tests (SVDs, quantiles), and PyYAML reads
