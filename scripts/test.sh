@@ -18,6 +18,7 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 scripts/test_install.sh build
 
 if [[ "${1:-}" != "--no-sanitize" ]]; then
+  # The test files themselves get AddressSanitizer but not UBSan (tests/CMakeLists.txt says why).
   # -O1: Eigen at -O0 makes the sanitized suite several times slower for no extra checking.
   # No -g: sanitizer reports still name the functions (from the symbol table), and the 130 MB
   # test binaries that line tables make cost CI minutes to write and link. For file:line in a

@@ -37,6 +37,16 @@ if(MORO_BUILD_UNIT_TESTS)
   # code is built at -O1: the code under test keeps the build type's flags.
   set_target_properties(moro_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   target_compile_options(moro_unit_tests PRIVATE -O1)
+  if(MORO_SANITIZE)
+    # The code under test (libmoro, the front end, the helpers) has AddressSanitizer and UBSan;
+    # the test files have AddressSanitizer only: UBSan's checks in gtest's and Eigen's templates
+    # more than doubled their compile time (test_map.cpp: 73 s against 32 s), which CI pays on
+    # every run. (Not ASan as well: Eigen's allocator depends on __SANITIZE_ADDRESS__, so every
+    # file must agree on it.)
+    target_compile_options(moro_unit_tests PRIVATE -fno-sanitize=undefined)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
+                                PROPERTIES COMPILE_OPTIONS "-fsanitize=undefined")
+  endif()
 endif()
 
 # End-to-end tests run the built moro-cli as a user would.
@@ -55,6 +65,9 @@ if(MORO_E2E_TESTS)
   set_target_properties(moro_e2e_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   set_source_files_properties(e2e/run_cli.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_options(moro_e2e_tests PRIVATE -O1)
+  if(MORO_SANITIZE)
+    target_compile_options(moro_e2e_tests PRIVATE -fno-sanitize=undefined)  # as the unit tests
+  endif()
 endif()
 
 # numpy is the independent oracle of the map and sweep tests (SVDs, quantiles), and PyYAML reads
