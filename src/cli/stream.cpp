@@ -144,6 +144,20 @@ bool reads_stdin(const std::string& path) {
   return ::stat(path.c_str(), &a) == 0 && ::fstat(STDIN_FILENO, &b) == 0 && a.st_dev == b.st_dev &&
          a.st_ino == b.st_ino;
 }
+
+// Configurations can come from stdin only if the robot file does not, and if stdin is not a
+// terminal (a forgotten --q would wait for typing).
+void check_stdin_is_configurations(const CommonOptions& o) {
+  if (reads_stdin(o.robot_path))
+    throw UsageError("ROBOT '" + o.robot_path +
+                     "' reads the robot file from stdin, so configurations cannot come from "
+                     "there too: pass --q=Q");
+  if (isatty(STDIN_FILENO))
+    throw UsageError(
+        "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "
+        "(e.g. printf '0 0 0 0 0 0\\n' | moro-cli jacobian ROBOT)");
+}
+
 }  // namespace
 
 void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys& keys, Output& out,
@@ -191,14 +205,7 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
       out.flush();
       return;
     }
-    if (reads_stdin(o.robot_path))
-      throw UsageError("ROBOT '" + o.robot_path +
-                       "' reads the robot file from stdin, so configurations cannot come from "
-                       "there too: pass --q=Q");
-    if (isatty(STDIN_FILENO))
-      throw UsageError(
-          "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "
-          "(e.g. printf '0 0 0 0 0 0\\n' | moro-cli jacobian ROBOT)");
+    check_stdin_is_configurations(o);
     LineReader reader(STDIN_FILENO, [&out] { out.flush(); });
     const char* b;
     const char* e;
@@ -456,14 +463,7 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
       drain();
       return;
     }
-    if (reads_stdin(o.robot_path))
-      throw UsageError("ROBOT '" + o.robot_path +
-                       "' reads the robot file from stdin, so configurations cannot come from "
-                       "there too: pass --q=Q");
-    if (isatty(STDIN_FILENO))
-      throw UsageError(
-          "no configuration given: pass --q=Q, or pipe configurations on stdin, one per line "
-          "(e.g. printf '0 0 0 0 0 0\\n' | moro-cli jacobian ROBOT)");
+    check_stdin_is_configurations(o);
     // An error the idle drain throws is a bad line's, to pass on as it is, not a read error.
     bool drain_failed = false;
     LineReader reader(STDIN_FILENO, [&] {
