@@ -11,6 +11,7 @@ endif()
 
 option(MORO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MORO_BUILD_UNIT_TESTS "With MORO_BUILD_TESTS: also the unit tests of the library" ON)
+option(MORO_BUILD_E2E_TESTS "With MORO_BUILD_TESTS: also the end-to-end tests of moro-cli" ON)
 option(MORO_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(MORO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(MORO_SANITIZE "Build with AddressSanitizer and UBSan" OFF)

@@ -12,7 +12,14 @@ jobs=$(nproc)
 # them twice would cost CI minutes for no further check of the shipped binary.
 unit=OFF
 [[ "${1:-}" == "--no-sanitize" ]] && unit=ON
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMORO_BUILD_UNIT_TESTS=$unit >/dev/null
+
+# Ninja, where a build directory is new: it starts compiling a target's files while the
+# libraries it links are still being built (the Makefile generator waits for them), which keeps
+# both cores busy. An existing build directory keeps the generator it was configured with.
+generator() { [[ ! -f $1/CMakeCache.txt ]] && command -v ninja >/dev/null && echo "-GNinja"; true; }
+
+cmake -S . -B build $(generator build) -DCMAKE_BUILD_TYPE=Release -DMORO_BUILD_UNIT_TESTS=$unit \
+  -DMORO_BUILD_E2E_TESTS=ON >/dev/null
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
 scripts/test_install.sh build
@@ -23,9 +30,14 @@ if [[ "${1:-}" != "--no-sanitize" ]]; then
   # No -g: sanitizer reports still name the functions (from the symbol table), and the 130 MB
   # test binaries that line tables make cost CI minutes to write and link. For file:line in a
   # report, rebuild with CMAKE_CXX_FLAGS_DEBUG="-g1 -O1".
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1" \
-    -DMORO_SANITIZE=ON -DMORO_BUILD_UNIT_TESTS=ON >/dev/null
+  # The end-to-end tests are not built again here: the optimised build's test program runs them
+  # against this build's moro-cli ($MORO_TEST_CLI), helpers included (found beside it).
+  cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1" -DMORO_SANITIZE=ON -DMORO_BUILD_UNIT_TESTS=ON \
+    -DMORO_BUILD_E2E_TESTS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs"
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+  MORO_TEST_CLI="$PWD/build-asan/moro-cli" ctest --test-dir build -L e2e --output-on-failure -j "$jobs"
 fi

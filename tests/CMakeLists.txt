@@ -44,14 +44,21 @@ if(MORO_BUILD_UNIT_TESTS)
     # every run. (Not ASan as well: Eigen's allocator depends on __SANITIZE_ADDRESS__, so every
     # file must agree on it.)
     target_compile_options(moro_unit_tests PRIVATE -fno-sanitize=undefined)
+    # GCC 12 at -O1 with ASan warns of uninitialised members inside <regex> (std::function in
+    # its automaton states; test_robot_writer.cpp uses it): a known false positive, silenced here
+    # so that the build log shows real warnings.
+    target_compile_options(moro_unit_tests PRIVATE -Wno-maybe-uninitialized)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
                                 PROPERTIES COMPILE_OPTIONS "-fsanitize=undefined")
   endif()
 endif()
 
-# End-to-end tests run the built moro-cli as a user would.
+# End-to-end tests run the built moro-cli as a user would (label e2e). They run the binary
+# $MORO_TEST_CLI names when set: scripts/test.sh builds them once, in the optimised build, and
+# runs them there and against the sanitizer build's moro-cli (configured with
+# MORO_BUILD_E2E_TESTS=OFF).
 file(GLOB MORO_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
-if(MORO_E2E_TESTS)
+if(MORO_E2E_TESTS AND MORO_BUILD_E2E_TESTS)
   add_executable(moro_e2e_tests ${MORO_E2E_TESTS})
   target_include_directories(moro_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(moro_e2e_tests PRIVATE moro nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
@@ -61,7 +68,7 @@ if(MORO_E2E_TESTS)
   if(TARGET moro-cli-urdf)
     add_dependencies(moro_e2e_tests moro-cli-urdf)  # found next to moro-cli
   endif()
-  gtest_discover_tests(moro_e2e_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(moro_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
   set_target_properties(moro_e2e_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   set_source_files_properties(e2e/run_cli.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_options(moro_e2e_tests PRIVATE -O1)

@@ -18,10 +18,10 @@
 namespace moro::test {
 
 namespace {
-// In the forked child: replaces it with MORO_CLI args (exit 127 if that fails).
+// In the forked child: replaces it with cli_path() args (exit 127 if that fails).
 [[noreturn]] void exec_cli(const std::vector<std::string>& args) {
   std::vector<char*> argv;
-  std::string exe = MORO_CLI;
+  std::string exe = cli_path();
   argv.push_back(exe.data());
   std::vector<std::string> copy = args;
   for (auto& a : copy) argv.push_back(a.data());
@@ -42,6 +42,14 @@ std::vector<std::string>& temp_files() {
   return files;
 }
 }  // namespace
+
+const std::string& cli_path() {
+  static const std::string path = [] {
+    const char* env = std::getenv("MORO_TEST_CLI");
+    return std::string(env && *env ? env : MORO_CLI);
+  }();
+  return path;
+}
 
 CliResult run_cli(const std::vector<std::string>& args, const std::string& input,
                   double timeout_s) {

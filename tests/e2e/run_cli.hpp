@@ -12,11 +12,16 @@ struct CliResult {
   std::string err;
 };
 
-// Runs MORO_CLI with args; stdin gets `input` (then EOF). Kills the child after timeout_s.
+// The moro-cli under test: $MORO_TEST_CLI when set (scripts/test.sh runs these tests a second
+// time against the sanitizer build's binary, without building them twice), else MORO_CLI, the
+// binary of the build this test program belongs to. Its helpers are looked up beside it.
+const std::string& cli_path();
+
+// Runs cli_path() with args; stdin gets `input` (then EOF). Kills the child after timeout_s.
 CliResult run_cli(const std::vector<std::string>& args, const std::string& input = "",
                   double timeout_s = 60);
 
-// Runs MORO_CLI with a pseudo-terminal as stdin (stdout and stderr captured as pipes), as when
+// Runs cli_path() with a pseudo-terminal as stdin (stdout and stderr captured as pipes), as when
 // a user types the command without --q and without piping anything in.
 CliResult run_cli_tty(const std::vector<std::string>& args, double timeout_s = 10);
 

@@ -27,7 +27,7 @@ struct TtyResult {
   std::string text;  // stdout and stderr as the terminal got them, "\r\n" back to "\n"
 };
 
-// MORO_CLI with a pseudo-terminal as stdin, stdout and stderr; NO_COLOR set to `no_color`
+// cli_path() with a pseudo-terminal as stdin, stdout and stderr; NO_COLOR set to `no_color`
 // unless it is null (then unset).
 TtyResult run_on_tty(const std::vector<std::string>& args, const char* no_color) {
   int master = -1;
@@ -36,10 +36,11 @@ TtyResult run_on_tty(const std::vector<std::string>& args, const char* no_color)
   if (pid == 0) {
     no_color ? setenv("NO_COLOR", no_color, 1) : unsetenv("NO_COLOR");
     std::vector<std::string> copy = args;
-    std::vector<char*> argv{const_cast<char*>(MORO_CLI)};
+    std::string exe = moro::test::cli_path();
+    std::vector<char*> argv{exe.data()};
     for (auto& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
-    execv(MORO_CLI, argv.data());
+    execv(exe.c_str(), argv.data());
     _exit(127);
   }
   TtyResult r;

@@ -178,8 +178,8 @@ TEST(Convert, RandomArmsKeepPoseJacobianNamesLimitsAndComThroughEveryForm) {
 // same for check.
 TEST(Convert, UnwritableStdoutIsAnError) {
   const std::string puma = moro::test::robot("puma560.yaml");
-  for (const std::string& cmd : {std::string(MORO_CLI) + " convert " + puma + " --to=urdf",
-                                std::string(MORO_CLI) + " check " + puma}) {
+  for (const std::string& cmd : {moro::test::cli_path() + " convert " + puma + " --to=urdf",
+                                 moro::test::cli_path() + " check " + puma}) {
     const int status = std::system((cmd + " >/dev/full 2>/dev/null").c_str());
     ASSERT_TRUE(WIFEXITED(status)) << cmd;
     EXPECT_EQ(WEXITSTATUS(status), 5) << cmd;

@@ -133,7 +133,7 @@ struct Child {
 void start(const std::string& command, Child& c) {
   const int out_fd = mkstemp(c.out_path), err_fd = mkstemp(c.err_path);
   if (out_fd < 0 || err_fd < 0) return;
-  const std::string cli = MORO_CLI;
+  const std::string cli = moro::test::cli_path();
   const char* old_path = std::getenv("PATH");
   const std::string path = cli.substr(0, cli.rfind('/')) + ":" + (old_path ? old_path : "/bin");
   c.pid = fork();

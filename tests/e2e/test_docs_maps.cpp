@@ -41,7 +41,8 @@ std::string read_file(const std::string& path) {
 
 std::vector<Entry> manifest() {
   std::vector<Entry> out;
-  for (const std::string& line : moro::test::lines(read_file(MORO_SOURCE_DIR "/docs/maps/MANIFEST"))) {
+  for (const std::string& line :
+       moro::test::lines(read_file(MORO_SOURCE_DIR "/docs/maps/MANIFEST"))) {
     if (line.empty() || line[0] == '#') continue;
     const size_t a = line.find('|'), b = line.find('|', a + 1);
     EXPECT_NE(b, std::string::npos) << line;
@@ -106,7 +107,8 @@ TEST(DocsMaps, TheDocumentShowsEachListedPictureOncePerMeasureAndRobot) {
   for (const Entry& e : manifest()) {
     listed.insert(e.picture);
     for (const std::string& a : e.args)
-      if (a.rfind("--measure=", 0) == 0) measures[e.picture.substr(0, e.picture.find('-'))].insert(a.substr(10));
+      if (a.rfind("--measure=", 0) == 0)
+        measures[e.picture.substr(0, e.picture.find('-'))].insert(a.substr(10));
   }
   EXPECT_EQ(shown, listed) << "docs/maps.md and docs/maps/MANIFEST list different pictures";
   const std::set<std::string> all = {"manipulability", "sigma-min", "inverse-condition",
@@ -134,7 +136,7 @@ void expect_sh_blocks_run(const std::string& doc) {
   ASSERT_GE(blocks.size(), 1u) << doc;
   char dir[] = "/tmp/moro_docs_XXXXXX";
   ASSERT_TRUE(mkdtemp(dir));
-  const std::string cli = MORO_CLI;
+  const std::string cli = moro::test::cli_path();
   ASSERT_EQ(symlink(MORO_SOURCE_DIR "/robots", (std::string(dir) + "/robots").c_str()), 0);
   const std::string setup = std::string("set -e\ncd ") + dir +
                             "\nexport PATH=" + cli.substr(0, cli.rfind('/')) + ":$PATH\n";
@@ -147,8 +149,12 @@ void expect_sh_blocks_run(const std::string& doc) {
   std::system((std::string("rm -rf ") + dir).c_str());
 }
 
-TEST(DocsMaps, MapsDocExamplesRun) { expect_sh_blocks_run("maps.md"); }
-TEST(DocsMaps, ScalingDocExamplesRun) { expect_sh_blocks_run("scaling.md"); }
+TEST(DocsMaps, MapsDocExamplesRun) {
+  expect_sh_blocks_run("maps.md");
+}
+TEST(DocsMaps, ScalingDocExamplesRun) {
+  expect_sh_blocks_run("scaling.md");
+}
 
 }  // namespace test_docs_maps
 

@@ -33,7 +33,7 @@ const char* kHighest = "#fde725";
 const char* kGrey = "#999999";
 
 std::string helper() {
-  const std::string cli = MORO_CLI;
+  const std::string cli = moro::test::cli_path();
   return cli.substr(0, cli.rfind('/')) + "/moro-cli-map";
 }
 
@@ -358,7 +358,7 @@ TEST(Picture, BadArgumentsAndUnwritablePathsAreRefused) {
 }
 
 TEST(Picture, MoroCliDoesNotLinkCairo) {
-  FILE* p = popen(("ldd " + quoted(MORO_CLI)).c_str(), "r");
+  FILE* p = popen(("ldd " + quoted(moro::test::cli_path())).c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string text;
   char buf[4096];
@@ -366,7 +366,7 @@ TEST(Picture, MoroCliDoesNotLinkCairo) {
   EXPECT_EQ(pclose(p), 0);
   if (text.find("statically linked") != std::string::npos) {
     // The release binary (MORO_STATIC_CLI): cairo linked in would bring its symbols along.
-    std::ifstream in(MORO_CLI, std::ios::binary);
+    std::ifstream in(moro::test::cli_path(), std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     ASSERT_GT(bytes.size(), 100000u);
     EXPECT_NE(bytes.find("moro-cli-map"), std::string::npos);  // the helper it runs instead

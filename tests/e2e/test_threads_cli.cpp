@@ -226,7 +226,7 @@ TEST(ThreadsCli, ABadLineInALivePipeline) {
     dup2(in[0], 0);
     dup2(out[1], 1);
     for (int fd : {in[0], in[1], out[0], out[1]}) close(fd);
-    std::string exe = MORO_CLI, cmd = "jacobian", robot = k2R, fmt = "--format=json",
+    std::string exe = moro::test::cli_path(), cmd = "jacobian", robot = k2R, fmt = "--format=json",
                 threads = "--threads=2";
     char* argv[] = {exe.data(), cmd.data(), robot.data(), fmt.data(), threads.data(), nullptr};
     execv(exe.c_str(), argv);
@@ -264,7 +264,7 @@ TEST(ThreadsCli, ResultsFlowBeforeTheInputEnds) {
     dup2(in[0], 0);
     dup2(out[1], 1);
     for (int fd : {in[0], in[1], out[0], out[1]}) close(fd);
-    std::string exe = MORO_CLI, cmd = "rank", robot = k2R, fmt = "--format=json",
+    std::string exe = moro::test::cli_path(), cmd = "rank", robot = k2R, fmt = "--format=json",
                 threads = "--threads=2";
     char* argv[] = {exe.data(), cmd.data(), robot.data(), fmt.data(), threads.data(), nullptr};
     execv(exe.c_str(), argv);
