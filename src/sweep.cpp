@@ -233,7 +233,9 @@ SweepSummary run_sweep(const TaskAnalysis& prototype, const SweepSpec& spec, con
   const Robot& robot = prototype.robot();
   const long long total = sweep_count(robot, spec);
   const SweepSampler sampler(robot, spec);
-  const auto [begin, end] = shard_range(total, shard);
+  // Not a structured binding: C++17 lambdas cannot capture one (GCC allows it, clang does not).
+  const std::pair<long long, long long> range = shard_range(total, shard);
+  const long long begin = range.first, end = range.second;
   const double voxel = spec.voxel > 0 ? spec.voxel : default_voxel(robot, prototype.target());
   const Eigen::Vector3d origin = robot.base().translation();
   threads = std::max(1, threads);

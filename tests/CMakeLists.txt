@@ -1,6 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The programs a test binary runs (not links) are built before it. With Ninja only its link step
+# waits for them (LINK_DEPENDS on their files), so its own files compile meanwhile: on 2 cores
+# that keeps both busy. The Makefile generator orders whole targets.
+function(moro_test_runs test_target)
+  foreach(program IN LISTS ARGN)
+    if(NOT TARGET ${program})
+      continue()
+    elseif(CMAKE_GENERATOR MATCHES "Ninja")
+      set_property(TARGET ${test_target} APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:${program}>)
+    else()
+      add_dependencies(${test_target} ${program})
+    endif()
+  endforeach()
+endfunction()
+
 # Unit tests of the library (MORO_BUILD_UNIT_TESTS; scripts/test.sh runs them in the sanitizer
 # build only, see there).
 if(MORO_BUILD_UNIT_TESTS)
@@ -47,7 +62,9 @@ if(MORO_BUILD_UNIT_TESTS)
     # GCC 12 at -O1 with ASan warns of uninitialised members inside <regex> (std::function in
     # its automaton states; test_robot_writer.cpp uses it): a known false positive, silenced here
     # so that the build log shows real warnings.
-    target_compile_options(moro_unit_tests PRIVATE -Wno-maybe-uninitialized)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(moro_unit_tests PRIVATE -Wno-maybe-uninitialized)
+    endif()
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
                                 PROPERTIES COMPILE_OPTIONS "-fsanitize=undefined")
   endif()
@@ -64,10 +81,7 @@ if(MORO_E2E_TESTS AND MORO_BUILD_E2E_TESTS)
   target_link_libraries(moro_e2e_tests PRIVATE moro nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_compile_definitions(moro_e2e_tests PRIVATE MORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              MORO_CLI="$<TARGET_FILE:moro-cli>")
-  add_dependencies(moro_e2e_tests moro-cli)
-  if(TARGET moro-cli-urdf)
-    add_dependencies(moro_e2e_tests moro-cli-urdf)  # found next to moro-cli
-  endif()
+  moro_test_runs(moro_e2e_tests moro-cli moro-cli-urdf moro-cli-map)  # helpers: beside moro-cli
   gtest_discover_tests(moro_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
   set_target_properties(moro_e2e_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   set_source_files_properties(e2e/run_cli.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
@@ -93,12 +107,9 @@ if(NOT MORO_PYTHON_OK EQUAL 0)
 endif()
 if(TARGET moro_e2e_tests)
   target_compile_definitions(moro_e2e_tests PRIVATE MORO_PYTHON3="${MORO_PYTHON3}")
-  if(TARGET moro-cli-map)
-    add_dependencies(moro_e2e_tests moro-cli-map)  # found next to moro-cli
-  endif()
 endif()
-if(TARGET moro-cli-map AND TARGET moro_unit_tests)
-  add_dependencies(moro_unit_tests moro-cli-map)  # draw_map runs it (test_picture_options.cpp)
+if(TARGET moro_unit_tests)
+  moro_test_runs(moro_unit_tests moro-cli-map)  # draw_map runs it (test_picture_options.cpp)
 endif()
 
 # LAPACK (numpy) is the oracle of the singular values and rank decisions of `moro-cli rank` on

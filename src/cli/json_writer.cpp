@@ -124,6 +124,10 @@ inline char* put_number(char* dst, double v, int precision) {
     return dst + 4;
   }
   v += 0.0;  // -0 prints as 0
+  if (v == 0) {  // structural zeros are common in Jacobians; to_chars' slow path for them
+    *dst = '0';
+    return dst + 1;
+  }
   char space[80];
   char* const buf = space + 24;  // room before it for shortest_chars' digit padding
   char* end = nullptr;
