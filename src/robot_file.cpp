@@ -5,8 +5,8 @@
 #include <unistd.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/parser.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -18,6 +18,7 @@
 
 #include "moro/number_text.hpp"
 #include "moro/robot_text.hpp"
+#include "robot_document.hpp"
 
 namespace moro {
 
@@ -104,19 +105,12 @@ std::string shown(const std::string& scalar) {
   return scalar.size() <= 60 ? scalar : scalar.substr(0, 57) + "...";
 }
 
-std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "nothing (null)";
-    case YAML::NodeType::Scalar:
-      return "'" + shown(node.Scalar()) + "'";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    default:
-      return "an undefined value";
-  }
+std::string describe(const yaml::Node& node) {
+  if (node.is_null()) return "nothing (null)";
+  if (node.is_scalar()) return "'" + shown(node.scalar()) + "'";
+  if (node.is_sequence()) return "a list";
+  if (node.is_map()) return "a mapping";
+  return "an undefined value";
 }
 
 class Loader {
@@ -124,13 +118,13 @@ class Loader {
   Loader(std::string source, std::vector<std::string>* warnings)
       : source_(std::move(source)), warnings_(warnings) {}
 
-  Robot load(const YAML::Node& root) {
-    if (!root.IsMap())
+  Robot load(const yaml::Node& root) {
+    if (!root.is_map())
       fail(root, "expected a mapping with a 'joints' list at the top, got " + describe(root));
     check_keys(root, {"name", "convention", "angle_unit", "joints", "base", "tool"}, "top level");
     Convention convention = Convention::Classic;
-    if (const YAML::Node c = root["convention"]) convention = convention_value(c);
-    if (const YAML::Node unit = root["angle_unit"]) {
+    if (const yaml::Node c = root["convention"]) convention = convention_value(c);
+    if (const yaml::Node unit = root["angle_unit"]) {
       const std::string u = scalar(unit, "angle_unit");
       if (u == "deg" || u == "degree" || u == "degrees")
         deg_ = true;
@@ -138,16 +132,16 @@ class Loader {
         fail(unit, "angle_unit: expected rad, radians, deg or degrees, got '" + shown(u) + "'");
     }
     std::string name;
-    if (const YAML::Node n = root["name"]) name = text_name(n, "name");
-    const YAML::Node joints = root["joints"];
+    if (const yaml::Node n = root["name"]) name = text_name(n, "name");
+    const yaml::Node joints = root["joints"];
     if (!joints) fail(root, "expected a 'joints' list (one DH row per joint), got none");
-    if (!joints.IsSequence() || joints.size() == 0)
+    if (!joints.is_sequence() || joints.size() == 0)
       fail(joints, "joints: expected a non-empty list of DH rows, got " + describe(joints));
     std::vector<DHJoint> rows;
     for (size_t i = 0; i < joints.size(); ++i) rows.push_back(joint(joints[i], i + 1));
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity(), tool = base;
-    if (const YAML::Node b = root["base"]) base = transform(b, "base");
-    if (const YAML::Node t = root["tool"]) tool = transform(t, "tool");
+    if (const yaml::Node b = root["base"]) base = transform(b, "base");
+    if (const yaml::Node t = root["tool"]) tool = transform(t, "tool");
     try {
       return Robot(std::move(rows), name, base, tool, convention);
     } catch (const std::invalid_argument& e) {
@@ -156,29 +150,29 @@ class Loader {
   }
 
  private:
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& msg) const {
-    throw RobotFileError(place(source_, node.Mark()) + ": " + one_line(msg));
+  [[noreturn]] void fail(const yaml::Node& node, const std::string& msg) const {
+    throw RobotFileError(place(source_, node.mark()) + ": " + one_line(msg));
   }
 
-  void warn(const YAML::Node& node, const std::string& msg) const {
+  void warn(const yaml::Node& node, const std::string& msg) const {
     if (warnings_)
-      warnings_->push_back(place(source_, node.Mark()) + ": warning: " + one_line(msg));
+      warnings_->push_back(place(source_, node.mark()) + ": warning: " + one_line(msg));
   }
 
-  void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed,
+  void check_keys(const yaml::Node& map, std::initializer_list<const char*> allowed,
                   const std::string& where) const {
     std::set<std::string> seen;
     for (const auto& kv : map) {
-      if (!kv.first.IsScalar())
+      if (!kv.first.is_scalar())
         fail(kv.first, where + ": expected a key name, got " + describe(kv.first));
-      const std::string key = kv.first.Scalar();
+      const std::string key = kv.first.scalar();
       // yaml-cpp keeps both entries of a repeated key and node[key] reads the first: reject.
       if (!seen.insert(key).second) fail(kv.first, where + ": duplicate key '" + shown(key) + "'");
       if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) !=
           allowed.end()) {
         // An empty value's mark is wherever the next token starts (often the next line): name the
         // key.
-        if (kv.second.IsNull())
+        if (kv.second.is_null())
           fail(kv.first, (where == "top level" ? "" : where + ": ") + key +
                              ": expected a value, got nothing (null)");
         continue;
@@ -197,7 +191,7 @@ class Loader {
   }
 
   // classic or modified, with a did-you-mean for near misses ("modifed", "clasic").
-  Convention convention_value(const YAML::Node& node) const {
+  Convention convention_value(const yaml::Node& node) const {
     const std::string c = scalar(node, "convention");
     if (c == "classic") return Convention::Classic;
     if (c == "modified") return Convention::Modified;
@@ -207,13 +201,13 @@ class Loader {
     fail(node, "convention: expected classic or modified, got '" + shown(c) + "'" + hint);
   }
 
-  std::string scalar(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + ": expected a text value, got " + describe(node));
-    return node.Scalar();
+  std::string scalar(const yaml::Node& node, const std::string& what) const {
+    if (!node.is_scalar()) fail(node, what + ": expected a text value, got " + describe(node));
+    return node.scalar();
   }
 
   // A name: UTF-8 text without control characters.
-  std::string text_name(const YAML::Node& node, const std::string& what) const {
+  std::string text_name(const yaml::Node& node, const std::string& what) const {
     const std::string s = scalar(node, what);
     for (size_t i = 0; i < s.size();) {
       const size_t len = utf8_sequence(s, i);
@@ -229,13 +223,13 @@ class Loader {
 
   // Every number of the file, written as a plain number or an expression, with magnitude at
   // most kMaxModelMagnitude.
-  double number(const YAML::Node& node, const std::string& what,
+  double number(const yaml::Node& node, const std::string& what,
                 ExpressionUnits units = ExpressionUnits::Plain) const {
-    if (!node.IsScalar())
+    if (!node.is_scalar())
       fail(node, what + ": expected a number or an expression, got " + describe(node));
     double v = 0;
     try {
-      v = evaluate_expression(node.Scalar(), units, "angle_unit: deg");
+      v = evaluate_expression(node.scalar(), units, "angle_unit: deg");
     } catch (const std::invalid_argument& e) {
       fail(node, what + ": " + e.what());
     }
@@ -247,7 +241,7 @@ class Loader {
 
   // An angle in angle_unit, returned in rad. `field` ("alpha", ...) names it in the warning
   // that a radian angle beyond 2 pi was probably meant in degrees.
-  double angle(const YAML::Node& node, const std::string& what, const std::string& field) const {
+  double angle(const yaml::Node& node, const std::string& what, const std::string& field) const {
     if (deg_) return number(node, what, ExpressionUnits::Degrees) * (M_PI / 180.0);
     const double v = number(node, what);
     if (std::abs(v) > 2 * M_PI)
@@ -257,17 +251,17 @@ class Loader {
   }
 
   // An angle in angle_unit, returned in rad, with no warning (limits may span several turns).
-  double angle(const YAML::Node& node, const std::string& what) const {
+  double angle(const yaml::Node& node, const std::string& what) const {
     return deg_ ? number(node, what, ExpressionUnits::Degrees) * (M_PI / 180.0)
                 : number(node, what);
   }
 
-  std::vector<double> numbers(const YAML::Node& node, size_t count, const std::string& what,
+  std::vector<double> numbers(const yaml::Node& node, size_t count, const std::string& what,
                               bool angles = false, const std::string& field = "") const {
-    if (!node.IsSequence() || node.size() != count)
+    if (!node.is_sequence() || node.size() != count)
       fail(node,
            what + ": expected a list of " + std::to_string(count) + " numbers, got " +
-               (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
+               (node.is_sequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
     std::vector<double> out;
     for (size_t i = 0; i < count; ++i)
       out.push_back(!angles         ? number(node[i], what)
@@ -276,13 +270,13 @@ class Loader {
     return out;
   }
 
-  DHJoint joint(const YAML::Node& node, size_t index) const {
+  DHJoint joint(const yaml::Node& node, size_t index) const {
     const std::string where = "joint " + std::to_string(index);
-    if (!node.IsMap())
+    if (!node.is_map())
       fail(node, where + ": expected a mapping of DH parameters, got " + describe(node));
     check_keys(node, {"type", "a", "alpha", "d", "theta", "limits", "com", "name"}, where);
     DHJoint j;
-    const YAML::Node type = node["type"];
+    const yaml::Node type = node["type"];
     if (!type) fail(node, where + ": expected a 'type' (revolute or prismatic), got none");
     std::string t = scalar(type, where + ": type");
     std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -292,35 +286,35 @@ class Loader {
       j.type = JointType::Prismatic;
     else
       fail(type, where + ": type: expected revolute or prismatic (r or p), got '" +
-                     shown(type.Scalar()) + "'");
-    if (const YAML::Node v = node["a"]) j.a = number(v, where + ": a");
-    if (const YAML::Node v = node["alpha"]) j.alpha = angle(v, where + ": alpha", "alpha");
-    if (const YAML::Node v = node["d"]) j.d = number(v, where + ": d");
-    if (const YAML::Node v = node["theta"]) j.theta = angle(v, where + ": theta", "theta");
-    if (const YAML::Node v = node["limits"]) {
+                     shown(type.scalar()) + "'");
+    if (const yaml::Node v = node["a"]) j.a = number(v, where + ": a");
+    if (const yaml::Node v = node["alpha"]) j.alpha = angle(v, where + ": alpha", "alpha");
+    if (const yaml::Node v = node["d"]) j.d = number(v, where + ": d");
+    if (const yaml::Node v = node["theta"]) j.theta = angle(v, where + ": theta", "theta");
+    if (const yaml::Node v = node["limits"]) {
       const auto lim = numbers(v, 2, where + ": limits", j.type == JointType::Revolute);
       if (lim[0] > lim[1])
         fail(v, where + ": limits: expected [min, max] with min <= max, got [" +
-                    shown(v[0].Scalar()) + ", " + shown(v[1].Scalar()) + "]");
+                    shown(v[0].scalar()) + ", " + shown(v[1].scalar()) + "]");
       j.limits = Limits{lim[0], lim[1]};
     }
-    if (const YAML::Node v = node["com"]) {
+    if (const yaml::Node v = node["com"]) {
       const auto c = numbers(v, 3, where + ": com");
       j.com = Eigen::Vector3d(c[0], c[1], c[2]);
     }
-    if (const YAML::Node v = node["name"]) j.name = text_name(v, where + ": name");
+    if (const yaml::Node v = node["name"]) j.name = text_name(v, where + ": name");
     return j;
   }
 
-  Eigen::Isometry3d transform(const YAML::Node& node, const std::string& what) const {
+  Eigen::Isometry3d transform(const yaml::Node& node, const std::string& what) const {
     Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-    if (node.IsMap()) {
+    if (node.is_map()) {
       check_keys(node, {"xyz", "rpy"}, what);
-      if (const YAML::Node v = node["xyz"]) {
+      if (const yaml::Node v = node["xyz"]) {
         const auto p = numbers(v, 3, what + ": xyz");
         T.topRightCorner<3, 1>() << p[0], p[1], p[2];
       }
-      if (const YAML::Node v = node["rpy"]) {
+      if (const yaml::Node v = node["rpy"]) {
         const auto a = numbers(v, 3, what + ": rpy", true, what + " rpy");
         T.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) *
                                    Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
@@ -328,10 +322,11 @@ class Loader {
                                       .toRotationMatrix();
       }
     } else {
-      if (!node.IsSequence() || node.size() != 4)
-        fail(node,
-             what + ": expected a 4x4 matrix (a list of 4 rows) or {xyz: [...], rpy: [...]}, got " +
-                 (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
+      if (!node.is_sequence() || node.size() != 4)
+        fail(
+            node,
+            what + ": expected a 4x4 matrix (a list of 4 rows) or {xyz: [...], rpy: [...]}, got " +
+                (node.is_sequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
       for (size_t r = 0; r < 4; ++r) {
         const auto row = numbers(node[r], 4, what + ": row " + std::to_string(r + 1));
         for (size_t c = 0; c < 4; ++c)
@@ -385,30 +380,39 @@ class DocumentScan : public YAML::EventHandler {
   }
 };
 
-// Checks that `text` holds exactly one non-empty YAML document before yaml-cpp builds it.
+// The first document of `text` as a tree, after checking that the text holds exactly one
+// non-empty document; one parser pass reads the tree and then scans what follows.
 // yaml-cpp 0.7's LoadAll never ends on a stray ',' at document level (jbeder/yaml-cpp#1040, fixed
 // upstream by #1319): each call yields a null document without consuming the token, so we scan
 // the event stream ourselves and stop where a null document repeats at the same place.
-void check_single_document(const std::string& text, const std::string& source) {
+yaml::Document single_document(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   YAML::Parser parser(in);
-  std::vector<DocumentScan> docs;
-  for (;;) {
+  yaml::Document tree;
+  struct Seen {
+    YAML::Mark first;
+    bool null_only;
+  };
+  std::vector<Seen> docs;
+  if (yaml::read_next_document(parser, tree)) {
+    const yaml::Node root = tree.root();
+    docs.push_back({root.mark(), root.is_null()});
+  }
+  // A second document is an error either way; a third call only tells a stuck parser apart.
+  while (!docs.empty() && docs.size() < 3 && (docs.size() == 1 || docs.back().null_only)) {
     DocumentScan scan;
     if (!parser.HandleNextDocument(scan)) break;
-    if (!docs.empty() && scan.null_only && docs.back().null_only &&
-        scan.first.pos == docs.back().first.pos)
+    if (scan.null_only && docs.back().null_only && scan.first.pos == docs.back().first.pos)
       throw RobotFileError(place(source, scan.first) +
                            ": invalid YAML: unexpected text outside any node");
-    docs.push_back(scan);
-    // A second document is an error either way; a third call only tells a stuck parser apart.
-    if (docs.size() == 3 || (docs.size() == 2 && !scan.null_only)) break;
+    docs.push_back({scan.first, scan.null_only});
   }
   if (docs.empty() || (docs.size() == 1 && docs.front().null_only))
     throw RobotFileError(source + ": expected a robot description, got an empty file");
   if (docs.size() > 1)
     throw RobotFileError(place(source, docs[1].first) +
                          ": expected one YAML document, got more (a second one starts here)");
+  return tree;
 }
 
 // What errno says, as the tail of a message: "too many levels of symbolic links".
@@ -480,6 +484,12 @@ Robot parse_robot(const std::string& text, const std::string& source) {
 
 Robot parse_robot(const std::string& text, const std::string& source,
                   std::vector<std::string>* warnings) {
+  return detail::load_robot_document(detail::parse_robot_document(text, source), source, warnings);
+}
+
+namespace detail {
+
+yaml::Document parse_robot_document(const std::string& text, const std::string& source) {
   if (is_urdf_text(text))
     throw RobotFileError(source +
                          ": expected a YAML robot file, got a URDF (<robot>): read it with "
@@ -489,23 +499,27 @@ Robot parse_robot(const std::string& text, const std::string& source,
                          ": expected a YAML robot file or a URDF (root element <robot>), "
                          "got XML with root element <" +
                          root + ">");
-  YAML::Node root;
   try {
-    check_single_document(text, source);
-    root = YAML::Load(text);
+    return single_document(text, source);
   } catch (const YAML::DeepRecursion& e) {
     throw RobotFileError(source + ": invalid YAML: nested more than " + std::to_string(e.depth()) +
                          " levels deep");
   } catch (const YAML::Exception& e) {
     throw RobotFileError(place(source, e.mark) + ": invalid YAML: " + one_line(e.msg));
   }
+}
+
+Robot load_robot_document(const yaml::Document& doc, const std::string& source,
+                          std::vector<std::string>* warnings) {
   try {
-    return Loader(source, warnings).load(root);
+    return Loader(source, warnings).load(doc.root());
   } catch (const YAML::Exception& e) {
-    // Defensive: any yaml-cpp conversion error still names the place.
+    // Defensive: a yaml::Node lookup on a scalar throws YAML::BadSubscript, as yaml-cpp does.
     throw RobotFileError(place(source, e.mark) + ": " + one_line(e.msg));
   }
 }
+
+}  // namespace detail
 
 Robot load_robot(const std::string& path) {
   return load_robot(path, nullptr);

@@ -1,9 +1,7 @@
 // The robot-file rules of `moro-cli check`. The file is loaded first (so it is known valid and
-// every value is in rad and the file's length unit); the YAML is then read again only to place
+// every value is in rad and the file's length unit); the YAML tree the loader read then places
 // each finding at its key or value. A URDF's findings are placed at its joints' lines instead.
 #include "moro/robot_lint.hpp"
-
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +13,7 @@
 #include "moro/number_text.hpp"
 #include "moro/robot_file.hpp"
 #include "moro/robot_text.hpp"
+#include "robot_document.hpp"
 
 namespace moro {
 
@@ -43,18 +42,18 @@ struct Place {
   int line = 0, column = 0;
 };
 
-Place place_of(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
+Place place_of(const yaml::Node& node) {
+  const YAML::Mark m = node.mark();
   if (m.is_null() || m.line < 0) return {};
   return {m.line + 1, m.column + 1};
 }
 
 class Linter {
  public:
-  Linter(const Robot& robot, const YAML::Node& root, std::string source)
+  Linter(const Robot& robot, const yaml::Node& root, std::string source)
       : robot_(robot), root_(root), source_(std::move(source)) {
-    if (const YAML::Node u = top_node("angle_unit"); u.IsScalar()) {
-      const std::string s = u.Scalar();
+    if (const yaml::Node u = top_node("angle_unit"); u.is_scalar()) {
+      const std::string s = u.scalar();
       deg_ = s == "deg" || s == "degree" || s == "degrees";
     }
   }
@@ -62,7 +61,6 @@ class Linter {
   // are `continuous` ones (urdfdom rejects a `revolute` joint without <limit>).
   Linter(const Robot& robot, std::vector<int> joint_lines, std::string source)
       : robot_(robot),
-        root_(empty_),
         source_(std::move(source)),
         joint_lines_(std::move(joint_lines)),
         urdf_(true) {}
@@ -85,7 +83,7 @@ class Linter {
            Severity severity = Severity::Warning) {
     findings_.push_back({source_, p.line, p.column, severity, code, message});
   }
-  void add(const YAML::Node& node, const std::string& code, const std::string& message) {
+  void add(const yaml::Node& node, const std::string& code, const std::string& message) {
     add(place_of(node), code, message);
   }
 
@@ -98,16 +96,16 @@ class Linter {
 
   // The node of joint i (or its `key`) in the file, or a placeless null node if the file does
   // not hold it as the loader read it.
-  YAML::Node joint_node(int i, const char* key = nullptr) const {
-    const YAML::Node joints = top_node("joints");
-    if (!joints.IsSequence() || joints.size() != static_cast<size_t>(robot_.dof()))
-      return YAML::Node();
-    const YAML::Node joint = joints[static_cast<size_t>(i - 1)];
+  yaml::Node joint_node(int i, const char* key = nullptr) const {
+    const yaml::Node joints = top_node("joints");
+    if (!joints.is_sequence() || joints.size() != static_cast<size_t>(robot_.dof()))
+      return yaml::Node();
+    const yaml::Node joint = joints[static_cast<size_t>(i - 1)];
     if (!key) return joint;
-    return joint.IsMap() && joint[key] ? joint[key] : YAML::Node();
+    return joint.is_map() && joint[key] ? joint[key] : yaml::Node();
   }
-  YAML::Node top_node(const std::string& key) const {
-    return root_.IsMap() && root_[key] ? root_[key] : YAML::Node();
+  yaml::Node top_node(const std::string& key) const {
+    return root_.is_map() && root_[key] ? root_[key] : yaml::Node();
   }
 
   std::string joint_label(int i) const {
@@ -205,8 +203,7 @@ class Linter {
   }
 
   const Robot& robot_;
-  const YAML::Node empty_;
-  const YAML::Node& root_;
+  const yaml::Node root_;  // absent for a URDF
   std::string source_;
   std::vector<int> joint_lines_;
   bool urdf_ = false;
@@ -267,11 +264,11 @@ std::vector<Finding> kept_in_order(std::vector<Finding> all, const std::string& 
 
 std::vector<Finding> lint_robot_text(const std::string& text, const std::string& source) {
   std::vector<std::string> warnings;
-  const Robot robot = parse_robot(text, source, &warnings);
-  const YAML::Node root = YAML::Load(text);  // parse_robot accepted it
+  const yaml::Document doc = detail::parse_robot_document(text, source);
+  const Robot robot = detail::load_robot_document(doc, source, &warnings);
   std::vector<Finding> all;
   for (const std::string& w : warnings) all.push_back(loader_finding(w, source));
-  for (Finding& f : Linter(robot, root, source).run()) all.push_back(std::move(f));
+  for (Finding& f : Linter(robot, doc.root(), source).run()) all.push_back(std::move(f));
   return kept_in_order(std::move(all), text);
 }
 
