@@ -131,7 +131,7 @@ void expect_same_as_yaml_cpp(const std::string& text) {
   const YAML::Node oracle = YAML::Load(text);
   Compare c;
   c.node(doc.root(), oracle, "root");
-  c.identities();
+  if (text.find('*') != std::string::npos) c.identities();  // n^2 pairs: only where aliases are
 }
 
 TEST(YamlTree, RobotFilesAsYamlCppReadsThem) {
