@@ -104,9 +104,16 @@ inline PairIterator Node::end() const {
 }
 
 // The nodes of one YAML document in an arena: each collection's children are stored
-// contiguously (a map's as key, value, key, value, ...).
+// contiguously (a map's as key, value, key, value, ...). Nodes point into their Document: take
+// them once it has its place (a move leaves earlier handles pointing at the moved-from object).
 class Document {
  public:
+  Document() = default;
+  Document(Document&&) = default;
+  Document& operator=(Document&&) = default;
+  Document(const Document&) = delete;
+  Document& operator=(const Document&) = delete;
+
   // The document's root node; absent if no document was read.
   Node root() const { return has_root_ ? Node(this, root_) : Node(); }
 
