@@ -9,12 +9,13 @@
 # PyYAML is the oracle of the map and sweep tests; pandoc writes the
 # man page from docs/cli.md; man-db, zsh and fish let scripts/test_install.sh render it and load
 # each completion script in its own shell. ninja-build is the generator scripts/test.sh uses (it
-# keeps both cores of a CI machine busier than make does).
+# keeps both cores of a CI machine busier than make does), and clang compiles its sanitizer build
+# (and the fuzzers).
 set -euo pipefail
 pkgs=(build-essential cmake libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
       libmuparser-dev libgtest-dev libdragonbox-dev liborocos-kdl-dev
       liburdfdom-dev pkg-config libcairo2-dev fonts-dejavu-core python3 python3-numpy python3-yaml pandoc
-      man-db zsh fish ninja-build)
+      man-db zsh fish ninja-build clang)
 if [[ "${1:-}" == "--bench" ]]; then pkgs+=(libbenchmark-dev hyperfine time); fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -123,7 +123,7 @@ inline char* put_number(char* dst, double v, int precision) {
     std::memcpy(dst, "null", 4);
     return dst + 4;
   }
-  v += 0.0;  // -0 prints as 0
+  v += 0.0;      // -0 prints as 0
   if (v == 0) {  // structural zeros are common in Jacobians; to_chars' slow path for them
     *dst = '0';
     return dst + 1;

@@ -5,8 +5,10 @@
 #include <cctype>
 #include <cstdio>
 #include <exception>
+#include <iostream>
 #include <new>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -116,6 +118,12 @@ void check_option_values(const CLI::App& sub) {
 
 int main(int argc, char** argv) {
   using namespace moro::cli;
+  // `moro-cli --version` alone prints what CLI11's version flag prints, without first building
+  // every subcommand's options (4.6M instructions, more than a one-configuration Jacobian).
+  if (argc == 2 && std::string_view(argv[1]) == "--version") {
+    std::cout << MORO_VERSION << '\n';
+    return 0;
+  }
   CLI::App app{
       "moro-cli: differential kinematics of serial manipulators from classic DH tables.\n"
       "Forward kinematics, geometric and point Jacobians, rank, null space and singularities,\n"

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "run_cli.hpp"
 
@@ -30,6 +32,27 @@ TEST(CliSmoke, MissingRobotFileIsExit3WithEmptyStdout) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_TRUE(r.out.empty());
   EXPECT_EQ(r.err.rfind("moro-cli: error: /nonexistent/robot.yaml", 0), 0u) << r.err;
+}
+
+// `--version` alone is answered before any option is set up; it must print what the version flag
+// prints elsewhere on the command line: the project version of CMakeLists.txt.
+TEST(CliSmoke, VersionIsTheProjectVersion) {
+  std::ifstream in(MORO_SOURCE_DIR "/CMakeLists.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string cmake = text.str(), mark = "project(moro-cli VERSION ";
+  const size_t at = cmake.find(mark);
+  ASSERT_NE(at, std::string::npos);
+  const size_t from = at + mark.size();
+  const std::string version = cmake.substr(from, cmake.find_first_of(" )", from) - from);
+  ASSERT_FALSE(version.empty());
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--version"}, {"--version", "--help"}, {"--help", "--version"}}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 0) << args[0];
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_EQ(r.out, version + "\n") << args[0];
+  }
 }
 
 }  // namespace unity_test_smoke
