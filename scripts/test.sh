@@ -6,10 +6,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 jobs=$(nproc)
+unset MORO_TEST_CLI  # the end-to-end tests run the binary it names; set below, only for one run
 
-# The optimised build runs the end-to-end tests (the product binaries as installed); the unit
-# tests run once, in the sanitizer build below, which builds and runs the whole suite. Building
-# them twice would cost CI minutes for no further check of the shipped binary.
+# The optimised build builds and runs the end-to-end tests (the product binaries as installed);
+# the sanitizer build below builds and runs the unit tests, and runs the same end-to-end test
+# program against its own moro-cli. Each test program is built once: building it twice would cost
+# CI minutes for no further check.
 unit=OFF
 [[ "${1:-}" == "--no-sanitize" ]] && unit=ON
 
@@ -20,12 +22,21 @@ generator() { [[ ! -f $1/CMakeCache.txt ]] && command -v ninja >/dev/null && ech
 # The sanitizer build uses clang, where the build directory is new: with ASan and UBSan at -O1
 # it compiles this code 1.5-1.9 times faster than GCC (per file, side by side), and it is a
 # second compiler reading the code. An existing directory keeps its compiler.
-sanitizer_compiler() { [[ ! -f $1/CMakeCache.txt ]] && echo "-DCMAKE_CXX_COMPILER=clang++"; true; }
+sanitizer_compiler() {
+  if [[ ! -f $1/CMakeCache.txt ]]; then
+    command -v clang++ >/dev/null ||
+      { echo "test.sh: clang++ is missing (scripts/install-deps.sh installs clang)" >&2; exit 1; }
+    echo "-DCMAKE_CXX_COMPILER=clang++"
+  elif ! grep -q '^CMAKE_CXX_COMPILER:.*clang' "$1/CMakeCache.txt"; then
+    echo "test.sh: note: $1 was configured with another compiler than clang; it keeps it" \
+         "(remove $1 for the clang build)" >&2
+  fi
+}
 
 cmake -S . -B build $(generator build) -DCMAKE_BUILD_TYPE=Release -DMORO_BUILD_UNIT_TESTS=$unit \
   -DMORO_BUILD_E2E_TESTS=ON >/dev/null
 cmake --build build -j "$jobs"
-ctest --test-dir build --output-on-failure -j "$jobs"
+ctest --test-dir build --output-on-failure --no-tests=error -j "$jobs"
 scripts/test_install.sh build
 
 if [[ "${1:-}" != "--no-sanitize" ]]; then
@@ -36,12 +47,14 @@ if [[ "${1:-}" != "--no-sanitize" ]]; then
   # report, rebuild with CMAKE_CXX_FLAGS_DEBUG="-g1 -O1".
   # The end-to-end tests are not built again here: the optimised build's test program runs them
   # against this build's moro-cli ($MORO_TEST_CLI), helpers included (found beside it).
-  cmake -S . -B build-asan $(generator build-asan) $(sanitizer_compiler build-asan) \
+  compiler=$(sanitizer_compiler build-asan)  # an assignment, so that its failure stops here
+  cmake -S . -B build-asan $(generator build-asan) $compiler \
     -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1" -DMORO_SANITIZE=ON \
     -DMORO_BUILD_UNIT_TESTS=ON -DMORO_BUILD_E2E_TESTS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir build-asan --output-on-failure -j "$jobs"
-  MORO_TEST_CLI="$PWD/build-asan/moro-cli" ctest --test-dir build -L e2e --output-on-failure -j "$jobs"
+  ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs"
+  MORO_TEST_CLI="$PWD/build-asan/moro-cli" \
+    ctest --test-dir build -L e2e --output-on-failure --no-tests=error -j "$jobs"
 fi

@@ -396,7 +396,7 @@ yaml::Document single_document(const std::string& text, const std::string& sourc
   std::vector<Seen> docs;
   if (yaml::read_next_document(parser, tree)) {
     const yaml::Node root = tree.root();
-    docs.push_back({root.mark(), root.is_null()});
+    docs.push_back({root.mark(), !root || root.is_null()});  // as DocumentScan: no node, null
   }
   // A second document is an error either way; a third call only tells a stuck parser apart.
   while (!docs.empty() && docs.size() < 3 && (docs.size() == 1 || docs.back().null_only)) {

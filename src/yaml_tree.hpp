@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace moro::yaml {
@@ -109,8 +110,17 @@ inline PairIterator Node::end() const {
 class Document {
  public:
   Document() = default;
-  Document(Document&&) = default;
-  Document& operator=(Document&&) = default;
+  // A moved-from Document is empty (no root), not one whose root points past its nodes.
+  Document(Document&& other) noexcept { *this = std::move(other); }
+  Document& operator=(Document&& other) noexcept {
+    nodes_ = std::move(other.nodes_);
+    items_ = std::move(other.items_);
+    root_ = other.root_;
+    has_root_ = std::exchange(other.has_root_, false);
+    other.nodes_.clear();
+    other.items_.clear();
+    return *this;
+  }
   Document(const Document&) = delete;
   Document& operator=(const Document&) = delete;
 

@@ -119,7 +119,7 @@ void check_option_values(const CLI::App& sub) {
 int main(int argc, char** argv) {
   using namespace moro::cli;
   // `moro-cli --version` alone prints what CLI11's version flag prints, without first building
-  // every subcommand's options (4.6M instructions, more than a one-configuration Jacobian).
+  // every subcommand's options (4.4M instructions, more than a one-configuration Jacobian).
   if (argc == 2 && std::string_view(argv[1]) == "--version") {
     std::cout << MORO_VERSION << '\n';
     return 0;
