@@ -16,6 +16,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_robots.hpp"
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
@@ -24,33 +25,11 @@
 
 namespace {
 
-struct DHRow {
-  double a, alpha, d, theta;
-};
-constexpr double kPi = 3.14159265358979323846;
-// Puma 560, classic DH (Corke, Robotics, Vision and Control, 2nd ed., Table 7.1), metres.
-const std::vector<DHRow> kPuma = {
-    {0, kPi / 2, 0, 0},      {0.4318, 0, 0, 0},   {0.0203, -kPi / 2, 0.15005, 0},
-    {0, kPi / 2, 0.4318, 0}, {0, -kPi / 2, 0, 0}, {0, 0, 0.0563, 0}};
-// A 7-joint arm (KUKA iiwa-like, metres).
-const std::vector<DHRow> kSeven = {
-    {0, -kPi / 2, 0.34, 0}, {0, kPi / 2, 0, 0}, {0, kPi / 2, 0.4, 0}, {0, -kPi / 2, 0, 0},
-    {0, -kPi / 2, 0.4, 0},  {0, kPi / 2, 0, 0}, {0, 0, 0.126, 0}};
+using moro_bench::kPi;
+using moro_bench::kPuma;
+using moro_bench::kSeven;
+using moro_bench::make_robot;
 constexpr int kRing = 1024;  // configurations cycled through; a power of two
-
-moro::Robot make_robot(const std::vector<DHRow>& rows, const char* name) {
-  std::vector<moro::DHJoint> joints;
-  for (const DHRow& r : rows) {
-    moro::DHJoint j;
-    j.type = moro::JointType::Revolute;
-    j.a = r.a;
-    j.alpha = r.alpha;
-    j.d = r.d;
-    j.theta = r.theta;
-    joints.push_back(j);
-  }
-  return moro::Robot(std::move(joints), name);
-}
 
 const moro::Robot& puma() {
   static const moro::Robot robot = make_robot(kPuma, "puma560-bench");

@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_robots.hpp"
 #include "moro/analysis.hpp"
 #include "moro/jacobian.hpp"
 #include "moro/kinematics.hpp"
@@ -30,31 +31,11 @@
 
 namespace {
 
-// Puma 560, classic DH (Corke, Robotics, Vision and Control, 2nd ed., Table 7.1), metres; a
-// tool offset d6 = 0.0563 so that the tool origin is off the wrist centre.
-struct DHRow {
-  double a, alpha, d, theta;
-};
-constexpr double kPi = 3.14159265358979323846;
-const DHRow kPuma[6] = {
-    {0, kPi / 2, 0, 0},      {0.4318, 0, 0, 0},   {0.0203, -kPi / 2, 0.15005, 0},
-    {0, kPi / 2, 0.4318, 0}, {0, -kPi / 2, 0, 0}, {0, 0, 0.0563, 0}};
+using moro_bench::DHRow;
+using moro_bench::kPi;
+using moro_bench::kPuma;
 constexpr int kDof = 6;
 constexpr int kRing = 1024;  // configurations cycled through; a power of two
-
-moro::Robot make_puma() {
-  std::vector<moro::DHJoint> joints;
-  for (const DHRow& r : kPuma) {
-    moro::DHJoint j;
-    j.type = moro::JointType::Revolute;
-    j.a = r.a;
-    j.alpha = r.alpha;
-    j.d = r.d;
-    j.theta = r.theta;
-    joints.push_back(j);
-  }
-  return moro::Robot(std::move(joints), "puma560-bench");
-}
 
 // kDof x kRing seeded configurations, uniform in [-pi, pi).
 Eigen::MatrixXd make_configurations() {
@@ -67,7 +48,7 @@ Eigen::MatrixXd make_configurations() {
 }
 
 const moro::Robot& puma() {
-  static const moro::Robot robot = make_puma();
+  static const moro::Robot robot = moro_bench::make_robot(kPuma, "puma560-bench");
   return robot;
 }
 const Eigen::MatrixXd& configurations() {
