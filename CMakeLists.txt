@@ -34,6 +34,13 @@ find_package(Threads REQUIRED)
 # The kinematics library: model, forward pass, Jacobians, analysis, robot-file loader.
 file(GLOB MORO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(moro STATIC ${MORO_LIB_SOURCES})
+# The four-lane Jacobi sweeps are compiled for AVX in a file of their own, called only where the
+# CPU has AVX (src/jacobi_lanes.hpp); without the precompiled Eigen header, so that nothing of
+# Eigen is compiled for AVX.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set_source_files_properties(src/jacobi_lanes_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx
+                              SKIP_PRECOMPILE_HEADERS ON)
+endif()
 target_include_directories(moro PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(moro::moro ALIAS moro)

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "jacobi_lanes_packs.hpp"
+
 namespace moro {
 
 const char* const kRowNames[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
@@ -135,6 +137,24 @@ void jacobi_diagonalise(double* w) {
   }
 }
 
+// jacobi_diagonalise<D> for D = 2 .. 6 (D = 1 is diagonal already).
+void diagonalise(int D, double* w) {
+  switch (D) {
+    case 2:
+      return jacobi_diagonalise<2>(w);
+    case 3:
+      return jacobi_diagonalise<3>(w);
+    case 4:
+      return jacobi_diagonalise<4>(w);
+    case 5:
+      return jacobi_diagonalise<5>(w);
+    case 6:
+      return jacobi_diagonalise<6>(w);
+    default:
+      return;
+  }
+}
+
 }  // namespace
 
 SingularValueSolver::SingularValueSolver(Eigen::Index rows, Eigen::Index cols)
@@ -143,7 +163,7 @@ SingularValueSolver::SingularValueSolver(Eigen::Index rows, Eigen::Index cols)
       fallback_(rows, cols),
       values_(std::min(rows, cols)) {}
 
-const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+int SingularValueSolver::prepare(const Eigen::Ref<const Eigen::MatrixXd>& A, double* w) {
   const Eigen::Index rows = A.rows(), cols = A.cols(), k = std::min(rows, cols);
   double scale = 0;
   bool finite = true;
@@ -156,10 +176,10 @@ const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen
   if (k > 6 || !finite) {
     fallback_.compute(A, 0);
     values_ = fallback_.singularValues();
-    return values_;
+    return -1;
   }
   if (scale == 0) scale = 1;
-  double w[36];
+  scale_ = scale;
   const int D = static_cast<int>(k);
   if (rows == cols) {
     for (int c = 0; c < D; ++c)
@@ -179,28 +199,13 @@ const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen
         w[c * D + r] = rows > cols ? (upper ? R(r, c) : 0.0) : (r >= c ? R(c, r) : 0.0);
       }
   }
-  switch (D) {
-    case 2:
-      jacobi_diagonalise<2>(w);
-      break;
-    case 3:
-      jacobi_diagonalise<3>(w);
-      break;
-    case 4:
-      jacobi_diagonalise<4>(w);
-      break;
-    case 5:
-      jacobi_diagonalise<5>(w);
-      break;
-    case 6:
-      jacobi_diagonalise<6>(w);
-      break;
-    default:
-      break;
-  }
-  values_.resize(k);
-  for (int i = 0; i < D; ++i) values_(i) = std::abs(w[i * D + i]);
-  values_ *= scale;
+  return D;
+}
+
+void SingularValueSolver::finish(const double* diagonal, int D) {
+  values_.resize(D);
+  for (int i = 0; i < D; ++i) values_(i) = std::abs(diagonal[i]);
+  values_ *= scale_;
   // Selection sort, the first of equal maxima first, stopping at the zeros (as JacobiSVD).
   for (int i = 0; i < D; ++i) {
     int pos = i;
@@ -209,7 +214,80 @@ const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen
     if (values_(pos) == 0) break;
     if (pos != i) std::swap(values_(i), values_(pos));
   }
+}
+
+const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  double w[36];
+  const int D = prepare(A, w);
+  if (D < 0) return values_;
+  diagonalise(D, w);
+  double diagonal[6];
+  for (int i = 0; i < D; ++i) diagonal[i] = w[i * D + i];
+  finish(diagonal, D);
   return values_;
+}
+
+#if MORO_JACOBI_LANES_X86
+namespace detail {
+namespace {
+int lanes_override = 0;
+}
+// The most lanes compute_batch puts together: 8 (two AVX registers) where the CPU has AVX, else
+// 2 (SSE2).
+int batch_lanes() {
+  static const int widest = __builtin_cpu_supports("avx") ? 8 : 2;
+  return lanes_override ? std::min(lanes_override, widest) : widest;
+}
+// Tests run every width: 2, 4 or 8 (at most what the CPU has), 0 for the default.
+void set_batch_lanes_for_testing(int lanes) {
+  lanes_override = lanes;
+}
+}  // namespace detail
+#endif
+
+void SingularValueSolver::compute_batch(SingularValueSolver* const* solvers,
+                                        const Eigen::MatrixXd* const* A, int count) {
+#if MORO_JACOBI_LANES_X86
+  const int most = detail::batch_lanes();
+  alignas(32) double w[kMaxBatch][36];
+  int D[kMaxBatch];
+  for (int start = 0; start < count; start += kMaxBatch) {
+    const int size = std::min(count - start, kMaxBatch);
+    for (int i = 0; i < size; ++i) D[i] = solvers[start + i]->prepare(*A[start + i], w[i]);
+    // Lanes of equal size go together, L at a time; a lone one takes the scalar sweep.
+    bool done[kMaxBatch] = {};
+    for (int i = 0; i < size; ++i) {
+      if (done[i] || D[i] < 0) continue;
+      int group[kMaxBatch], g = 0;
+      for (int j = i; j < size && g < most; ++j)
+        if (!done[j] && D[j] == D[i]) group[g++] = j;
+      const int L = g <= 2 ? 2 : g <= 4 ? 4 : 8;
+      const int d = D[i];
+      double diagonal[6];
+      if (g == 1) {
+        diagonalise(d, w[i]);
+        for (int k = 0; k < d; ++k) diagonal[k] = w[i][k * d + k];
+        solvers[start + i]->finish(diagonal, d);
+        done[i] = true;
+        continue;
+      }
+      alignas(32) double lanes[36 * 8] = {};  // lanes beyond g stay zero: never rotated
+      for (int l = 0; l < g; ++l)
+        for (int e = 0; e < d * d; ++e) lanes[e * L + l] = w[group[l]][e];
+      if (L == 2)
+        detail::jacobi_lanes<detail::Sse2Pack>(d, lanes);
+      else
+        detail::jacobi_lanes_avx(L, d, lanes);
+      for (int l = 0; l < g; ++l) {
+        for (int k = 0; k < d; ++k) diagonal[k] = lanes[(k * d + k) * L + l];
+        solvers[start + group[l]]->finish(diagonal, d);
+        done[group[l]] = true;
+      }
+    }
+  }
+#else
+  for (int i = 0; i < count; ++i) solvers[i]->compute(*A[i]);
+#endif
 }
 
 void analyse_rank(const Eigen::VectorXd& sv, int m, int n, std::optional<double> tol, int rank_max,

@@ -165,10 +165,7 @@ void TaskAnalysis::compute_from(const Jacobian& J, Needs needs) {
                                 std::to_string(J.cols()));
   if (&J != &J_) J_ = J;
   have_q_ = false;
-  task_jacobian(J_, task_, Jt_);
-  have_vectors_ = needs == Needs::Vectors;
-  have_plain_ = have_scaled_ = vectors_scaled_ = false;
-  if (scaled_) Jd_.noalias() = row_scale_.asDiagonal() * Jt_ * col_scale_.asDiagonal();
+  prepare_matrices(needs);
   if (needs == Needs::Matrix) return;
   if (needs == Needs::DecisionValues && scaled_) {
     scaled_values_.compute(Jd_);
@@ -181,6 +178,42 @@ void TaskAnalysis::compute_from(const Jacobian& J, Needs needs) {
     svd_plain_.compute(Jt_, Eigen::ComputeFullU | Eigen::ComputeFullV);
   else
     plain_values_.compute(Jt_);
+  decide_from_plain();
+}
+
+void TaskAnalysis::compute_values_batch(TaskAnalysis* const* analyses,
+                                        const Eigen::VectorXd* const* q, int count) {
+  for (int i = 0; i < count; ++i) analyses[i]->robot_.check_configuration_size(q[i]->size());
+  SingularValueSolver* solvers[SingularValueSolver::kMaxBatch];
+  const Eigen::MatrixXd* Jt[SingularValueSolver::kMaxBatch];
+  for (int start = 0; start < count; start += SingularValueSolver::kMaxBatch) {
+    const int size = std::min(count - start, SingularValueSolver::kMaxBatch);
+    for (int i = 0; i < size; ++i) {
+      TaskAnalysis& a = *analyses[start + i];
+      forward(a.robot_, *q[start + i], a.frames_);
+      jacobian(a.robot_, a.frames_, a.target_, a.frame_, a.J_);
+      a.prepare_matrices(Needs::Values);
+      solvers[i] = &a.plain_values_;
+      Jt[i] = &a.Jt_;
+    }
+    SingularValueSolver::compute_batch(solvers, Jt, size);
+    for (int i = 0; i < size; ++i) {
+      TaskAnalysis& a = *analyses[start + i];
+      a.decide_from_plain();
+      a.q_ = *q[start + i];
+      a.have_q_ = true;
+    }
+  }
+}
+
+void TaskAnalysis::prepare_matrices(Needs needs) {
+  task_jacobian(J_, task_, Jt_);
+  have_vectors_ = needs == Needs::Vectors;
+  have_plain_ = have_scaled_ = vectors_scaled_ = false;
+  if (scaled_) Jd_.noalias() = row_scale_.asDiagonal() * Jt_ * col_scale_.asDiagonal();
+}
+
+void TaskAnalysis::decide_from_plain() {
   have_plain_ = true;
   const Eigen::VectorXd& sv = singular_values();
   if (!scaled_) {

@@ -42,16 +42,32 @@ void task_jacobian(const Jacobian& J, const Task& task, Eigen::MatrixXd& Jt);
 // sweeps running on a fixed-size work matrix. Larger or non-finite input goes to JacobiSVD.
 class SingularValueSolver {
  public:
+  // compute_batch diagonalises up to this many matrices side by side.
+  static constexpr int kMaxBatch = 8;
+
   SingularValueSolver() = default;
   SingularValueSolver(Eigen::Index rows, Eigen::Index cols);
   const Eigen::VectorXd& compute(const Eigen::Ref<const Eigen::MatrixXd>& A);
   const Eigen::VectorXd& values() const { return values_; }
+  // solvers[i]->compute(*A[i]) for i < count, the same bits, but the Jacobi sweeps of matrices
+  // of equal min(m, n) run side by side in SIMD lanes (4 with AVX, else 2 on x86-64; one after
+  // the other elsewhere): a sweep is a chain of divisions and square roots that a lane does at
+  // no extra cost. The solvers must be distinct.
+  static void compute_batch(SingularValueSolver* const* solvers, const Eigen::MatrixXd* const* A,
+                            int count);
 
  private:
+  // Scales A into the min(m, n)^2 work matrix w and returns its size; -1 when the values were
+  // computed by the JacobiSVD fallback (larger or non-finite input).
+  int prepare(const Eigen::Ref<const Eigen::MatrixXd>& A, double* w);
+  // The values from the diagonal of the diagonalised work matrix.
+  void finish(const double* diagonal, int D);
+
   Eigen::MatrixXd scaled_;  // A / max |a_ij|, transposed when A has more columns than rows
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
   Eigen::JacobiSVD<Eigen::MatrixXd> fallback_;
   Eigen::VectorXd values_;
+  double scale_ = 1;
 };
 
 // Singular values and rank of a task Jacobian, as docs/cli.md defines them.

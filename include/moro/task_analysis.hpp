@@ -85,6 +85,12 @@ class TaskAnalysis {
   // As compute(), from the 6 x n Jacobian of the target computed by the caller, already in
   // frame() (not changed again).
   void compute_from(const Jacobian& J, Needs needs = Needs::Vectors);
+  // analyses[i]->compute(*q[i], Needs::Values) for i < count, the same results bit for bit,
+  // with the SVDs side by side in SIMD lanes (SingularValueSolver::compute_batch): about 2.5x
+  // less time per SVD of a 6 x 6 Jacobian for 4 of them. The analyses must be distinct. Throws
+  // std::invalid_argument before computing anything if a q has the wrong size.
+  static void compute_values_batch(TaskAnalysis* const* analyses, const Eigen::VectorXd* const* q,
+                                   int count);
 
   // Queries on the last compute().
   const Frames& frames() const { return frames_; }   // after compute(q) only
@@ -130,6 +136,11 @@ class TaskAnalysis {
   NullSpace null_space() const;
 
  private:
+  // The task Jacobian (and D Jt C) of J_, and the flags of a new configuration.
+  void prepare_matrices(Needs needs);
+  // The rank once the values of Jt are known (the SVD of D Jt C only where they cannot settle it).
+  void decide_from_plain();
+
   Robot robot_;
   Task task_;
   Target target_;

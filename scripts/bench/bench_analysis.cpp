@@ -126,6 +126,20 @@ Eigen::VectorXd one_sided_values(const Eigen::MatrixXd& A) {
 
 void check_identical() {
   for (int which = 0; which < 3; ++which) {
+    std::vector<moro::SingularValueSolver> batch(4);
+    moro::SingularValueSolver* s[4] = {&batch[0], &batch[1], &batch[2], &batch[3]};
+    const std::vector<Eigen::MatrixXd>& As = matrices(which);
+    for (size_t k = 0; k + 4 <= As.size(); k += 4) {
+      const Eigen::MatrixXd* A[4] = {&As[k], &As[k + 1], &As[k + 2], &As[k + 3]};
+      moro::SingularValueSolver::compute_batch(s, A, 4);
+      for (int i = 0; i < 4; ++i) {
+        const Eigen::VectorXd eigen = Eigen::JacobiSVD<Eigen::MatrixXd>(*A[i]).singularValues();
+        if (batch[static_cast<size_t>(i)].values() != eigen) {
+          std::fprintf(stderr, "compute_batch differs from JacobiSVD\n");
+          std::abort();
+        }
+      }
+    }
     moro::SingularValueSolver solver;
     for (const Eigen::MatrixXd& A : matrices(which)) {
       const Eigen::VectorXd eigen = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();
@@ -163,6 +177,34 @@ void BM_SingularValueSolver(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SingularValueSolver)->Arg(0)->Arg(1)->Arg(2);
+
+// The same values, Arg(1) matrices per compute_batch call (SIMD lanes); time per matrix.
+void BM_SingularValueBatch(benchmark::State& state) {
+  const std::vector<Eigen::MatrixXd>& As = matrices(static_cast<int>(state.range(0)));
+  const int count = static_cast<int>(state.range(1));
+  std::vector<moro::SingularValueSolver> solvers(static_cast<size_t>(count));
+  std::vector<moro::SingularValueSolver*> s;
+  for (auto& x : solvers) s.push_back(&x);
+  std::vector<const Eigen::MatrixXd*> A(static_cast<size_t>(count));
+  int k = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < count; ++i) A[static_cast<size_t>(i)] = &As[static_cast<size_t>(k + i)];
+    moro::SingularValueSolver::compute_batch(s.data(), A.data(), count);
+    benchmark::DoNotOptimize(solvers[0].values().data());
+    k = (k + count) & (kRing - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * count);
+  state.counters["ns_per_matrix"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * count),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SingularValueBatch)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({0, 4})
+    ->Args({0, 8})
+    ->Args({1, 4})
+    ->Args({2, 4});
 
 void BM_OneSidedJacobi(benchmark::State& state) {
   const std::vector<Eigen::MatrixXd>& As = matrices(static_cast<int>(state.range(0)));

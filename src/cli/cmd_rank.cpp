@@ -103,12 +103,37 @@ struct RankCmd : StreamHooks {
 
   Record make_record() const { return {s.analysis, RankInfo(), {}, {}, 0, {}, {}, {}, 0}; }
 
+  // Lines computed at once: the values-only SVDs of eight configurations run side by side.
+  static constexpr int kBatch = 8;
+
+  bool needs_vectors() const { return !json || directions_json || ellipsoid; }
+
   // The analysis of one configuration: one SVD (values only unless lost directions or the
   // ellipsoids are shown).
   void compute(const Input& in, Record& r) const {
+    r.a.compute(in.q, needs_vectors() ? TaskAnalysis::Needs::Vectors : TaskAnalysis::Needs::Values);
+    fill(r);
+  }
+
+  // compute() on each, the same results; values-only SVDs are computed side by side.
+  void compute_batch(const Input* const* in, Record* const* r, int count) const {
+    if (needs_vectors()) {
+      for (int k = 0; k < count; ++k) compute(*in[k], *r[k]);
+      return;
+    }
+    TaskAnalysis* a[kBatch] = {};
+    const Eigen::VectorXd* q[kBatch] = {};
+    for (int k = 0; k < count; ++k) {
+      a[k] = &r[k]->a;
+      q[k] = &in[k]->q;
+    }
+    TaskAnalysis::compute_values_batch(a, q, count);
+    for (int k = 0; k < count; ++k) fill(*r[k]);
+  }
+
+  // The record's fields from its analysis of the configuration.
+  void fill(Record& r) const {
     const bool lost = !json || directions_json;
-    r.a.compute(in.q,
-                lost || ellipsoid ? TaskAnalysis::Needs::Vectors : TaskAnalysis::Needs::Values);
     r.info = r.a.info();
     r.sigma_min = r.a.sigma_min();
     r.inverse_condition = r.a.inverse_condition();

@@ -192,9 +192,27 @@ JsonWriter& JsonWriter::end_array() {
 }
 
 JsonWriter& JsonWriter::key(std::string_view name) {
-  separate();
-  write_string(name);
-  out_.push_back(':');
+  // A short key without escapes goes out in one append with its comma and colon: a record has
+  // a dozen keys, and appending them a character at a time was 10% of a rank stream.
+  constexpr size_t kShort = 48;
+  if (name.size() <= kShort && plain_text(name) && !after_key_) {
+    char buf[kShort + 4];
+    char* p = buf;
+    if (!first_.empty()) {
+      if (!first_.back()) *p++ = ',';
+      first_.back() = false;
+    }
+    *p++ = '"';
+    std::memcpy(p, name.data(), name.size());
+    p += name.size();
+    *p++ = '"';
+    *p++ = ':';
+    out_.append(buf, static_cast<size_t>(p - buf));
+  } else {
+    separate();
+    write_string(name);
+    out_.push_back(':');
+  }
   after_key_ = true;
   return *this;
 }
@@ -240,8 +258,21 @@ JsonWriter& JsonWriter::value(std::string_view s) {
   return *this;
 }
 
+bool JsonWriter::plain_text(std::string_view s) {
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == '"' || c == '\\') return false;
+  }
+  return true;
+}
+
 void JsonWriter::write_string(std::string_view s) {
   out_.push_back('"');
+  if (plain_text(s)) {
+    out_.append(s);
+    out_.push_back('"');
+    return;
+  }
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {

@@ -48,6 +48,8 @@ class JsonWriter {
   void separate();
   void number(double v);
   void write_string(std::string_view s);
+  // Nothing in s to escape.
+  static bool plain_text(std::string_view s);
   std::string& out_;
   int precision_;
   std::vector<bool> first_;  // per open container: nothing written in it yet

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -233,12 +234,22 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
   }
 }
 
+void BlockWork::compute_batch(size_t first, const Input* const* in, int count, int worker,
+                              size_t* text_ends, size_t* scratch_ends) {
+  for (int k = 0; k < count; ++k) {
+    compute(first + static_cast<size_t>(k), *in[k], worker);
+    text_ends[k] = text.size();
+    scratch_ends[k] = scratch.size();
+  }
+}
+
 namespace {
 // --threads: a block of stdin lines (or --expect records) and what the workers made of them.
 // Lines are copied out of the reader's buffer, which moves on; a block holds at most kBlockLines
 // lines or about kBlockBytes of line text, so memory stays a few blocks per worker.
 constexpr size_t kBlockLines = 128;
 constexpr size_t kBlockBytes = 1 << 18;
+constexpr int kMaxBatch = 8;  // lines a BlockWork computes at once, at most
 
 struct Block {
   struct Line {
@@ -349,33 +360,67 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
   g.qd = keys.qd_size > 0;
   g.v = keys.v_size > 0;
   const std::string* file = expect ? &expect->path() : nullptr;
-  // Per worker, for every line of a block in order: parse, validate, compute and format; the
-  // first error ends the block (the lines after it are never reported).
+  // Per worker, for every line of a block in order: parse, validate, compute and format (up to
+  // batch() lines at once); the first error ends the block (the lines after it are never
+  // reported).
   auto compute = [&](Block& b, int worker) {
     BlockWork& w = *b.work;
     w.text.clear();
     w.scratch.clear();
     b.good = 0;
     b.error = nullptr;
-    for (; b.good < b.used; ++b.good) {
-      Block::Line& l = b.lines[b.good];
-      try {
-        if (l.error) std::rethrow_exception(l.error);
-        l.in.line = l.line;
-        l.in.file = file;
-        if (!expect) {
-          const std::string err =
-              parse_line(b.text.data() + l.begin, b.text.data() + l.end, g, l.parsed);
-          if (!err.empty()) throw ConfigError(l.in.where() + ": " + err);
+    const int batch = std::min(w.batch(), kMaxBatch);
+    const Input* ins[kMaxBatch];
+    size_t text_ends[kMaxBatch], scratch_ends[kMaxBatch];
+    while (b.good < b.used) {
+      int count = 0;
+      std::exception_ptr error;
+      for (; count < batch && b.good + static_cast<size_t>(count) < b.used; ++count) {
+        Block::Line& l = b.lines[b.good + static_cast<size_t>(count)];
+        try {
+          if (l.error) std::rethrow_exception(l.error);
+          l.in.line = l.line;
+          l.in.file = file;
+          if (!expect) {
+            const std::string err =
+                parse_line(b.text.data() + l.begin, b.text.data() + l.end, g, l.parsed);
+            if (!err.empty()) throw ConfigError(l.in.where() + ": " + err);
+          }
+          validate(l.parsed, l.in);
+        } catch (...) {
+          error = std::current_exception();
+          break;
         }
-        validate(l.parsed, l.in);
-        w.compute(b.good, l.in, worker);
+        ins[count] = &l.in;
+      }
+      const size_t text_start = w.text.size(), scratch_start = w.scratch.size();
+      bool batched = count > 1;
+      try {
+        if (batched) w.compute_batch(b.good, ins, count, worker, text_ends, scratch_ends);
       } catch (...) {
-        b.error = std::current_exception();
+        // Which line failed: again one by one, so that the lines before it are complete.
+        w.text.resize(text_start);
+        w.scratch.resize(scratch_start);
+        batched = false;
+      }
+      for (int k = 0; k < count; ++k, ++b.good) {
+        if (!batched) {
+          try {
+            w.compute(b.good, *ins[k], worker);
+          } catch (...) {
+            b.error = std::current_exception();
+            return;
+          }
+          text_ends[k] = w.text.size();
+          scratch_ends[k] = w.scratch.size();
+        }
+        b.lines[b.good].text_end = text_ends[k];
+        b.lines[b.good].scratch_end = scratch_ends[k];
+      }
+      if (error) {
+        b.error = error;
         return;
       }
-      l.text_end = w.text.size();
-      l.scratch_end = w.scratch.size();
     }
   };
 

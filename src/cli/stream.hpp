@@ -16,6 +16,9 @@
 //     void observe(const Input&, const Observation&);  // in flight), in input order, after the
 //                                                      // record is written
 //     void finish();                      // after the last record (checks such as --fail-if-...)
+//     static constexpr int kBatch = K;    // > 1: compute_batch(ins, records, count), count <= K,
+//                                         // computes several lines at once (as compute() on
+//                                         // each would), on one thread too
 //   };
 //
 // run_stream(common, robot, cmd) does the rest, for --q or each stdin line, in order:
@@ -79,6 +82,7 @@ struct InputKeys {
 };
 
 struct StreamHooks {
+  static constexpr int kBatch = 1;
   InputKeys keys() const { return {}; }
   std::string table_preamble() const { return ""; }
   struct Observation {};
@@ -111,10 +115,16 @@ class BlockWork {
   virtual ~BlockWork() = default;
   // On thread `worker` (0 .. threads-1; the calling thread is 0), which owns one Record.
   virtual void compute(size_t i, const Input& in, int worker) = 0;
+  // How many lines compute_batch takes at once.
+  virtual int batch() const { return 1; }
+  // Lines first .. first + count - 1 (count <= batch()), as compute() on each in turn; ends[k]:
+  // the sizes of text and scratch after line first + k's record.
+  virtual void compute_batch(size_t first, const Input* const* in, int count, int worker,
+                             size_t* text_ends, size_t* scratch_ends);
   std::string text, scratch;
 };
 
-// for_each_input on `threads` (>= 2) threads, the calling one included (it reads and writes, and
+// for_each_input on `threads` (>= 1) threads, the calling one included (it reads and writes, and
 // computes blocks while it would wait): stdin lines (or --expect records) go in blocks to
 // workers, which call BlockWork::compute for each; then `each(work, i, in, text, scratch)` runs on
 // the calling thread for every record in input order (text/scratch: what compute(i) appended)
@@ -137,7 +147,7 @@ template <class Cmd>
 class StreamBlockWork : public BlockWork {
  public:
   using Record = typename Cmd::Record;
-  using Records = std::vector<std::unique_ptr<Record>>;  // per worker, made on first use
+  using Records = std::vector<std::unique_ptr<Record>>;  // kBatch per worker, made on first use
   StreamBlockWork(const Cmd& cmd, const CommonOptions& o, const Robot& robot, Records& records,
                   bool json, bool json_to_scratch, bool table)
       : cmd_(cmd),
@@ -149,10 +159,36 @@ class StreamBlockWork : public BlockWork {
         w_(json_to_scratch ? scratch : text, o.precision) {}
 
   void compute(size_t i, const Input& in, int worker) override {
-    std::unique_ptr<Record>& slot = records_[static_cast<size_t>(worker)];
-    if (!slot) slot.reset(new Record(cmd_.make_record()));  // Records may be immovable
-    Record& r = *slot;
+    Record& r = record(worker, 0);
     cmd_.compute(in, r);
+    write(i, in, r);
+  }
+  int batch() const override { return Cmd::kBatch; }
+  void compute_batch(size_t first, const Input* const* in, int count, int worker, size_t* text_ends,
+                     size_t* scratch_ends) override {
+    if constexpr (Cmd::kBatch > 1) {
+      Record* r[Cmd::kBatch];
+      for (int k = 0; k < count; ++k) r[k] = &record(worker, k);
+      cmd_.compute_batch(in, r, count);
+      for (int k = 0; k < count; ++k) {
+        write(first + static_cast<size_t>(k), *in[k], *r[k]);
+        text_ends[k] = text.size();
+        scratch_ends[k] = scratch.size();
+      }
+    } else {
+      BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends);
+    }
+  }
+  const typename Cmd::Observation& observation(size_t i) const { return observations_[i]; }
+
+ private:
+  // Worker's record `slot` (0 .. kBatch-1), made on first use.
+  Record& record(int worker, int slot) {
+    std::unique_ptr<Record>& r = records_[static_cast<size_t>(worker * Cmd::kBatch + slot)];
+    if (!r) r.reset(new Record(cmd_.make_record()));  // Records may be immovable
+    return *r;
+  }
+  void write(size_t i, const Input& in, const Record& r) {
     if (json_) {
       w_.begin_object().key("q").vector(in.given);
       cmd_.write_json(in, r, w_);
@@ -166,9 +202,7 @@ class StreamBlockWork : public BlockWork {
     if (observations_.size() <= i) observations_.resize(i + 1);
     observations_[i] = cmd_.observation(in, r);
   }
-  const typename Cmd::Observation& observation(size_t i) const { return observations_[i]; }
 
- private:
   const Cmd& cmd_;
   const CommonOptions& o_;
   const Robot& robot_;
@@ -189,7 +223,7 @@ void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, in
   const bool table = !json && summary.records();
   bool first = true;
   const Cmd& c = cmd;
-  typename StreamBlockWork<Cmd>::Records records(static_cast<size_t>(threads));
+  typename StreamBlockWork<Cmd>::Records records(static_cast<size_t>(threads * Cmd::kBatch));
   colour::enabled();  // decided once, on this thread: the workers only read it (tables)
   for_each_block(
       o, robot, cmd.keys(), out, expect.get(), threads,
@@ -219,9 +253,11 @@ void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, in
 
 template <class Cmd>
 void run_stream(const CommonOptions& o, const Robot& robot, Cmd& cmd) {
-  // One configuration (--q) has nothing to share out.
+  // One configuration (--q) has nothing to share out. A command that computes lines in batches
+  // takes the block path on one thread too (lines are batched within a block).
   const int threads = o.q.empty() ? o.stream_threads() : 1;
-  if (threads > 1) return run_stream_threads(o, robot, cmd, threads);
+  if (threads > 1 || (Cmd::kBatch > 1 && o.q.empty()))
+    return run_stream_threads(o, robot, cmd, threads);
   Output out;
   JsonWriter w(out.buffer(), o.precision);
   const std::shared_ptr<Expect> expect = open_expect(o);  // refuses --summary with --expect

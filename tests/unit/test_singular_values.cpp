@@ -6,11 +6,18 @@
 
 #include <Eigen/SVD>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "moro/analysis.hpp"
 #include "moro/task_analysis.hpp"
 #include "test_singularities_robots.hpp"
+
+#if defined(__x86_64__)
+namespace moro::detail {
+void set_batch_lanes_for_testing(int lanes);  // src/analysis.cpp
+}
+#endif
 
 namespace unity_test_singular_values {
 
@@ -49,6 +56,66 @@ TEST(SingularValueSolver, BitIdenticalToJacobiSVD) {
   expect_bits(Eigen::MatrixXd::Zero(6, 6), solver, "zero 6x6");
   expect_bits(Eigen::MatrixXd::Zero(3, 7), solver, "zero 3x7");
   expect_bits(Eigen::MatrixXd::Identity(6, 6), solver, "identity");
+}
+
+TEST(SingularValueSolver, BatchGivesTheBitsOfJacobiSVD) {
+  // Batches of every count mix sizes (min(m, n) = 1 .. 6, both QR paths), so lanes of one size
+  // are grouped, a lone size takes the scalar sweep, and padding lanes appear; among them
+  // rank-deficient, scaled, symmetric, zero, non-finite and 7 x 7 matrices (the JacobiSVD fallback;
+  // the values of a matrix with a NaN are undefined, so only their count is compared).
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> g;
+  std::vector<Eigen::MatrixXd> pool;
+  for (int t = 0; t < 400; ++t) {
+    const int m = 1 + static_cast<int>(rng() % 6), n = t % 3 ? m : 1 + static_cast<int>(rng() % 9);
+    Eigen::MatrixXd A(m, n);
+    for (Eigen::Index i = 0; i < A.size(); ++i) A.data()[i] = g(rng);
+    if (t % 5 == 1) A = A.col(0) * A.row(0);
+    if (t % 5 == 2 && n > 1) A.col(n - 1) = 0.5 * A.col(0);
+    if (t % 7 == 3) A *= t % 2 ? 1e-150 : 1e150;
+    if (t % 11 == 4) A.setZero();
+    if (t % 17 == 6 && m == n) A += A.transpose().eval();  // symmetric blocks: no first rotation
+    if (t % 13 == 5) A(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    pool.push_back(A);
+  }
+  pool.push_back(Eigen::MatrixXd::Random(7, 7));
+  const int capacity = SingularValueSolver::kMaxBatch + 3;
+  std::vector<SingularValueSolver> solvers(static_cast<size_t>(capacity));
+#if defined(__x86_64__)
+  // Two lanes (SSE2), four and eight (AVX, where the CPU has it: else two again).
+  for (const int lanes : {2, 4, 8}) {
+    detail::set_batch_lanes_for_testing(lanes);
+#else
+  for (const int lanes : {0}) {
+#endif
+    for (int round = 0; round < 120; ++round) {
+      const int count = 1 + round % capacity;
+      std::vector<SingularValueSolver*> s;
+      std::vector<const Eigen::MatrixXd*> A;
+      for (int i = 0; i < count; ++i) {
+        // Every other round draws from the 6 x 6 matrices only: full groups of one size.
+        const Eigen::MatrixXd* a = &pool[rng() % pool.size()];
+        while (round % 2 && a->rows() * a->cols() != 36) a = &pool[rng() % pool.size()];
+        A.push_back(a);
+        s.push_back(&solvers[static_cast<size_t>(i)]);
+      }
+      if (round == 0) A[0] = &pool.back();
+      SingularValueSolver::compute_batch(s.data(), A.data(), count);
+      for (int i = 0; i < count; ++i) {
+        const Eigen::VectorXd eigen = Eigen::JacobiSVD<Eigen::MatrixXd>(*A[i]).singularValues();
+        const Eigen::VectorXd& ours = s[static_cast<size_t>(i)]->values();
+        ASSERT_EQ(ours.size(), eigen.size()) << round << " " << i;
+        if (!A[i]->allFinite()) continue;
+        EXPECT_EQ(std::memcmp(ours.data(), eigen.data(), sizeof(double) * eigen.size()), 0)
+            << lanes << " lanes, round " << round << ", matrix " << i << " of " << count << ", "
+            << A[i]->rows() << "x" << A[i]->cols() << "\nours  " << ours.transpose() << "\neigen "
+            << eigen.transpose();
+      }
+    }
+  }
+#if defined(__x86_64__)
+  detail::set_batch_lanes_for_testing(0);
+#endif
 }
 
 TEST(SingularValueSolver, ClosedFormOfAScaledRotation) {
