@@ -34,12 +34,19 @@ find_package(Threads REQUIRED)
 # The kinematics library: model, forward pass, Jacobians, analysis, robot-file loader.
 file(GLOB MORO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(moro STATIC ${MORO_LIB_SOURCES})
-# The four-lane Jacobi sweeps are compiled for AVX in a file of their own, called only where the
-# CPU has AVX (src/jacobi_lanes.hpp); without the precompiled Eigen header, so that nothing of
-# Eigen is compiled for AVX.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set_source_files_properties(src/jacobi_lanes_avx.cpp PROPERTIES COMPILE_OPTIONS -mavx
-                              SKIP_PRECOMPILE_HEADERS ON)
+# The Jacobi sweeps of the singular values run in SIMD lanes (src/jacobi_lanes.hpp); the lanes
+# must round exactly as the scalar sweep, so neither file lets the compiler form FMAs. The AVX
+# lanes are compiled in a file of their own, called only where the CPU has AVX, without the
+# precompiled Eigen header so that nothing of Eigen is compiled for AVX.
+set_source_files_properties(src/analysis.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx MORO_HAVE_MAVX)
+if(MORO_HAVE_MAVX)
+  set_source_files_properties(src/jacobi_lanes_avx.cpp PROPERTIES
+                              COMPILE_OPTIONS "-mavx;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
+  set_source_files_properties(src/analysis.cpp PROPERTIES COMPILE_DEFINITIONS MORO_AVX_LANES=1)
+else()
+  set_source_files_properties(src/jacobi_lanes_avx.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_include_directories(moro PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -2,11 +2,13 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "batch_lanes.hpp"
 #include "jacobi_lanes_packs.hpp"
 
 namespace moro {
@@ -227,27 +229,31 @@ const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen
   return values_;
 }
 
-#if MORO_JACOBI_LANES_X86
 namespace detail {
 namespace {
-int lanes_override = 0;
+std::atomic<int> lanes_override{0};
 }
-// The most lanes compute_batch puts together: 8 (two AVX registers) where the CPU has AVX, else
-// 2 (SSE2).
 int batch_lanes() {
+#ifdef MORO_JACOBI_LANES_X86
+#ifdef MORO_AVX_LANES  // jacobi_lanes_avx.cpp is compiled for AVX
   static const int widest = __builtin_cpu_supports("avx") ? 8 : 2;
-  return lanes_override ? std::min(lanes_override, widest) : widest;
+#else
+  static const int widest = 2;
+#endif
+  const int given = lanes_override.load(std::memory_order_relaxed);
+  return given ? std::min(given, widest) : widest;
+#else
+  return 1;
+#endif
 }
-// Tests run every width: 2, 4 or 8 (at most what the CPU has), 0 for the default.
 void set_batch_lanes_for_testing(int lanes) {
-  lanes_override = lanes;
+  lanes_override.store(lanes, std::memory_order_relaxed);
 }
 }  // namespace detail
-#endif
 
 void SingularValueSolver::compute_batch(SingularValueSolver* const* solvers,
                                         const Eigen::MatrixXd* const* A, int count) {
-#if MORO_JACOBI_LANES_X86
+#ifdef MORO_JACOBI_LANES_X86
   const int most = detail::batch_lanes();
   alignas(32) double w[kMaxBatch][36];
   int D[kMaxBatch];

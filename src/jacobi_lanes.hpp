@@ -1,18 +1,20 @@
 // The two-sided Jacobi sweeps of SingularValueSolver (src/analysis.cpp) on several D x D work
 // matrices at once, one per SIMD lane. A rotation is a chain of dependent divisions and square
-// roots (about 80 ns); a vector division or square root takes as long as a scalar one, so L lanes
-// give L matrices for the time of one. Every lane does exactly the floating-point operations of
-// the scalar sweep on its own matrix (IEEE operations round the same in a lane as in a scalar
-// register; no FMA is formed: the flags enable none), so each lane's diagonal is bit for bit the
-// scalar one: where the scalar code branches, every lane computes both sides and keeps its own.
-// A lane whose sweep rotated nothing is done: later sweeps leave it unchanged (same matrix, same
+// roots (about 80 ns here); the same chain on a vector of lanes costs little more, so lanes give
+// several matrices for about the time of one (6 x 6: 6.5 us scalar, 2.7 us per matrix on 4 lanes,
+// 2.1 us on 8). Every lane does exactly the floating-point operations of the scalar sweep on its
+// own matrix: IEEE operations round the same in a lane as in a scalar register, and both files
+// are compiled with -ffp-contract=off, so that no FMA is formed in one and not the other (with
+// -mfma, GCC fuses vector and scalar code differently). Where the scalar code branches, every
+// lane computes both sides and keeps its own (masked lanes may raise FP flags the scalar code
+// would not; nothing reads them). So each lane's diagonal is bit for bit the scalar one. A lane
+// whose sweep rotated nothing is done: later sweeps leave it unchanged (same matrix, same
 // threshold, so again nothing to rotate), so the lanes sweep until all are done.
 //
 // Private to the library. Included only by files that instantiate it for a Pack: a struct with
-// the lane count L, the vector type V and its operations (see analysis.cpp, jacobi_lanes_avx.cpp).
-// It includes no standard-library header and has internal linkage: the AVX file is compiled
-// with -mavx, and an inline function emitted there could otherwise be the one the linker keeps
-// for the whole program.
+// the lane count L, the vector type V and its operations (jacobi_lanes_packs.hpp). Everything
+// here and there has internal linkage: the AVX file is compiled with -mavx, and an inline
+// function emitted there could otherwise be the one the linker keeps for the whole program.
 #pragma once
 
 namespace moro::detail {

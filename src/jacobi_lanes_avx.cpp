@@ -2,7 +2,7 @@
 // check the CPU first). Only intrinsics and jacobi_lanes.hpp here: see that header for why.
 #include "jacobi_lanes_packs.hpp"
 
-#if MORO_JACOBI_LANES_X86
+#if defined(MORO_JACOBI_LANES_X86) && defined(__AVX__)
 namespace moro::detail {
 
 void jacobi_lanes_avx(int lanes, int D, double* w) {

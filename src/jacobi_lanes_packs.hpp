@@ -1,6 +1,8 @@
-// The SIMD packs jacobi_lanes runs on: two lanes of SSE2 (the x86-64 baseline) and four of AVX
-// (only in jacobi_lanes_avx.cpp, compiled with -mavx). Elsewhere (not x86-64) there is none and
-// SingularValueSolver::compute_batch computes one matrix after the other.
+// The SIMD packs jacobi_lanes runs on: two lanes of SSE2 (the x86-64 baseline), and four or eight
+// of AVX (one or two registers; only in jacobi_lanes_avx.cpp, compiled with -mavx). Elsewhere (not
+// x86-64) there is none and SingularValueSolver::compute_batch computes one matrix after the
+// other. max(a, b) is std::max's (a < b ? b : a, also on NaN and on +0/-0 ties): the operands
+// of the max instructions are swapped for it.
 #pragma once
 
 #if defined(__x86_64__) && defined(__SSE2__)
@@ -24,7 +26,7 @@ struct Sse2Pack {
   static V mul(V a, V b) { return _mm_mul_pd(a, b); }
   static V div(V a, V b) { return _mm_div_pd(a, b); }
   static V sqrt(V a) { return _mm_sqrt_pd(a); }
-  static V max(V a, V b) { return _mm_max_pd(a, b); }
+  static V max(V a, V b) { return _mm_max_pd(b, a); }
   static V sign_mask() { return _mm_set1_pd(-0.0); }
   static V abs(V a) { return _mm_andnot_pd(sign_mask(), a); }
   static V neg(V a) { return _mm_xor_pd(a, sign_mask()); }
@@ -53,7 +55,7 @@ struct AvxPack {
   static V mul(V a, V b) { return _mm256_mul_pd(a, b); }
   static V div(V a, V b) { return _mm256_div_pd(a, b); }
   static V sqrt(V a) { return _mm256_sqrt_pd(a); }
-  static V max(V a, V b) { return _mm256_max_pd(a, b); }
+  static V max(V a, V b) { return _mm256_max_pd(b, a); }
   static V sign_mask() { return _mm256_set1_pd(-0.0); }
   static V abs(V a) { return _mm256_andnot_pd(sign_mask(), a); }
   static V neg(V a) { return _mm256_xor_pd(a, sign_mask()); }
@@ -108,8 +110,8 @@ struct Avx2xPack {
 
 }  // namespace
 
-// Four lanes (lanes = 4) or eight (lanes = 8); w aligned to 32 bytes. In jacobi_lanes_avx.cpp;
-// call only where the CPU has AVX.
+// Four lanes (lanes = 4) or eight (lanes = 8); w aligned to 32 bytes. In jacobi_lanes_avx.cpp
+// (when the build compiles it for AVX: MORO_AVX_LANES); call only where the CPU has AVX.
 void jacobi_lanes_avx(int lanes, int D, double* w);
 
 }  // namespace moro::detail

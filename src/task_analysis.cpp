@@ -192,6 +192,7 @@ void TaskAnalysis::compute_values_batch(TaskAnalysis* const* analyses,
       TaskAnalysis& a = *analyses[start + i];
       forward(a.robot_, *q[start + i], a.frames_);
       jacobian(a.robot_, a.frames_, a.target_, a.frame_, a.J_);
+      a.have_q_ = false;
       a.prepare_matrices(Needs::Values);
       solvers[i] = &a.plain_values_;
       Jt[i] = &a.Jt_;

@@ -52,6 +52,13 @@ if(MORO_BUILD_UNIT_TESTS)
   # code is built at -O1: the code under test keeps the build type's flags.
   set_target_properties(moro_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   target_compile_options(moro_unit_tests PRIVATE -O1)
+  # GCC 12 warns of uninitialised values inside <regex> at -O1 with ASan (std::function in its
+  # automaton states; test_robot_writer.cpp uses it) and inside Eigen's DenseStorage copy once
+  # a unity batch of test files inlines it (test_velocity.cpp): known false positives, silenced
+  # in the test files so that the build log shows real warnings.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(moro_unit_tests PRIVATE -Wno-maybe-uninitialized)
+  endif()
   if(MORO_SANITIZE)
     # The code under test (libmoro, the front end, the helpers) has AddressSanitizer and UBSan;
     # the test files have AddressSanitizer only: UBSan's checks in gtest's and Eigen's templates
@@ -59,12 +66,6 @@ if(MORO_BUILD_UNIT_TESTS)
     # every run. (Not ASan as well: Eigen's allocator depends on __SANITIZE_ADDRESS__, so every
     # file must agree on it.)
     target_compile_options(moro_unit_tests PRIVATE -fno-sanitize=undefined)
-    # GCC 12 at -O1 with ASan warns of uninitialised members inside <regex> (std::function in
-    # its automaton states; test_robot_writer.cpp uses it): a known false positive, silenced here
-    # so that the build log shows real warnings.
-    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-      target_compile_options(moro_unit_tests PRIVATE -Wno-maybe-uninitialized)
-    endif()
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/picture/map_document.cpp
                                 PROPERTIES COMPILE_OPTIONS "-fsanitize=undefined")
   endif()

@@ -50,9 +50,10 @@ class SingularValueSolver {
   const Eigen::VectorXd& compute(const Eigen::Ref<const Eigen::MatrixXd>& A);
   const Eigen::VectorXd& values() const { return values_; }
   // solvers[i]->compute(*A[i]) for i < count, the same bits, but the Jacobi sweeps of matrices
-  // of equal min(m, n) run side by side in SIMD lanes (4 with AVX, else 2 on x86-64; one after
-  // the other elsewhere): a sweep is a chain of divisions and square roots that a lane does at
-  // no extra cost. The solvers must be distinct.
+  // of equal min(m, n) run side by side in SIMD lanes (up to 8 with AVX, else 2 on x86-64; one
+  // after the other elsewhere): a sweep is a chain of divisions and square roots, and a lane adds
+  // little to it (6 x 6: 2.1 us per matrix for 8, 6.5 us alone). The solvers must be distinct (a
+  // solver given twice keeps the values of its last matrix).
   static void compute_batch(SingularValueSolver* const* solvers, const Eigen::MatrixXd* const* A,
                             int count);
 

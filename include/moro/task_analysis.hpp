@@ -86,8 +86,9 @@ class TaskAnalysis {
   // frame() (not changed again).
   void compute_from(const Jacobian& J, Needs needs = Needs::Vectors);
   // analyses[i]->compute(*q[i], Needs::Values) for i < count, the same results bit for bit,
-  // with the SVDs side by side in SIMD lanes (SingularValueSolver::compute_batch): about 2.5x
-  // less time per SVD of a 6 x 6 Jacobian for 4 of them. The analyses must be distinct. Throws
+  // with the SVDs of Jt side by side in SIMD lanes (SingularValueSolver::compute_batch): about 3x
+  // less time per SVD of a 6 x 6 Jacobian for 8 of them (an SVD of D Jt C, needed right next to
+  // a singularity of a mixed task, is computed alone). The analyses must be distinct. Throws
   // std::invalid_argument before computing anything if a q has the wrong size.
   static void compute_values_batch(TaskAnalysis* const* analyses, const Eigen::VectorXd* const* q,
                                    int count);

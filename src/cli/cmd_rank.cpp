@@ -103,8 +103,9 @@ struct RankCmd : StreamHooks {
 
   Record make_record() const { return {s.analysis, RankInfo(), {}, {}, 0, {}, {}, {}, 0}; }
 
-  // Lines computed at once: the values-only SVDs of eight configurations run side by side.
-  static constexpr int kBatch = 8;
+  // Lines computed at once where only singular values are needed: their SVDs run side by side.
+  static constexpr int kMaxBatch = SingularValueSolver::kMaxBatch;
+  int batch() const { return needs_vectors() ? 1 : kMaxBatch; }
 
   bool needs_vectors() const { return !json || directions_json || ellipsoid; }
 
@@ -121,8 +122,8 @@ struct RankCmd : StreamHooks {
       for (int k = 0; k < count; ++k) compute(*in[k], *r[k]);
       return;
     }
-    TaskAnalysis* a[kBatch] = {};
-    const Eigen::VectorXd* q[kBatch] = {};
+    TaskAnalysis* a[kMaxBatch] = {};
+    const Eigen::VectorXd* q[kMaxBatch] = {};
     for (int k = 0; k < count; ++k) {
       a[k] = &r[k]->a;
       q[k] = &in[k]->q;

@@ -234,13 +234,20 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
   }
 }
 
-void BlockWork::compute_batch(size_t first, const Input* const* in, int count, int worker,
-                              size_t* text_ends, size_t* scratch_ends) {
+size_t BlockWork::compute_batch(size_t first, const Input* const* in, int count, int worker,
+                                size_t* text_ends, size_t* scratch_ends,
+                                std::exception_ptr& error) {
   for (int k = 0; k < count; ++k) {
-    compute(first + static_cast<size_t>(k), *in[k], worker);
+    try {
+      compute(first + static_cast<size_t>(k), *in[k], worker);
+    } catch (...) {
+      error = std::current_exception();
+      return static_cast<size_t>(k);
+    }
     text_ends[k] = text.size();
     scratch_ends[k] = scratch.size();
   }
+  return static_cast<size_t>(count);
 }
 
 namespace {
@@ -249,7 +256,6 @@ namespace {
 // lines or about kBlockBytes of line text, so memory stays a few blocks per worker.
 constexpr size_t kBlockLines = 128;
 constexpr size_t kBlockBytes = 1 << 18;
-constexpr int kMaxBatch = 8;  // lines a BlockWork computes at once, at most
 
 struct Block {
   struct Line {
@@ -369,9 +375,9 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
     w.scratch.clear();
     b.good = 0;
     b.error = nullptr;
-    const int batch = std::min(w.batch(), kMaxBatch);
-    const Input* ins[kMaxBatch];
-    size_t text_ends[kMaxBatch], scratch_ends[kMaxBatch];
+    const int batch = std::clamp(w.batch(), 1, kMaxStreamBatch);
+    const Input* ins[kMaxStreamBatch];
+    size_t text_ends[kMaxStreamBatch], scratch_ends[kMaxStreamBatch];
     while (b.good < b.used) {
       int count = 0;
       std::exception_ptr error;
@@ -393,29 +399,16 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
         }
         ins[count] = &l.in;
       }
-      const size_t text_start = w.text.size(), scratch_start = w.scratch.size();
-      bool batched = count > 1;
-      try {
-        if (batched) w.compute_batch(b.good, ins, count, worker, text_ends, scratch_ends);
-      } catch (...) {
-        // Which line failed: again one by one, so that the lines before it are complete.
-        w.text.resize(text_start);
-        w.scratch.resize(scratch_start);
-        batched = false;
-      }
-      for (int k = 0; k < count; ++k, ++b.good) {
-        if (!batched) {
-          try {
-            w.compute(b.good, *ins[k], worker);
-          } catch (...) {
-            b.error = std::current_exception();
-            return;
-          }
-          text_ends[k] = w.text.size();
-          scratch_ends[k] = w.scratch.size();
-        }
+      std::exception_ptr failed;
+      const size_t done =
+          count ? w.compute_batch(b.good, ins, count, worker, text_ends, scratch_ends, failed) : 0;
+      for (size_t k = 0; k < done; ++k, ++b.good) {
         b.lines[b.good].text_end = text_ends[k];
         b.lines[b.good].scratch_end = scratch_ends[k];
+      }
+      if (failed) {
+        b.error = failed;
+        return;
       }
       if (error) {
         b.error = error;

@@ -3,7 +3,7 @@
 //
 //   struct Cmd : StreamHooks {
 //     using Record = ...;                 // per-record results and the workspace to compute them
-//     Record make_record() const;         // one per worker, reused for every record
+//     Record make_record() const;         // per worker (kMaxBatch of them), reused throughout
 //     void compute(const Input&, Record&) const;                           // no output
 //     void write_json(const Input&, const Record&, JsonWriter&) const;     // fields after "q"
 //     void write_table(const Input&, const Record&, std::string&) const;   // lines after the
@@ -16,9 +16,10 @@
 //     void observe(const Input&, const Observation&);  // in flight), in input order, after the
 //                                                      // record is written
 //     void finish();                      // after the last record (checks such as --fail-if-...)
-//     static constexpr int kBatch = K;    // > 1: compute_batch(ins, records, count), count <= K,
-//                                         // computes several lines at once (as compute() on
-//                                         // each would), on one thread too
+//     static constexpr int kMaxBatch = K; // with int batch() const (<= K, per run): above 1,
+//                                         // compute_batch(ins, records, count <= batch())
+//                                         // computes that many lines at once (as compute() on
+//                                         // each in turn), on one thread too
 //   };
 //
 // run_stream(common, robot, cmd) does the rest, for --q or each stdin line, in order:
@@ -40,7 +41,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -81,8 +84,12 @@ struct InputKeys {
   bool qd_after_q = false;
 };
 
+// Lines a command computes at once, at most (Cmd::kMaxBatch).
+constexpr int kMaxStreamBatch = 8;
+
 struct StreamHooks {
-  static constexpr int kBatch = 1;
+  static constexpr int kMaxBatch = 1;
+  int batch() const { return 1; }
   InputKeys keys() const { return {}; }
   std::string table_preamble() const { return ""; }
   struct Observation {};
@@ -113,14 +120,15 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
 class BlockWork {
  public:
   virtual ~BlockWork() = default;
-  // On thread `worker` (0 .. threads-1; the calling thread is 0), which owns one Record.
+  // On thread `worker` (0 .. threads-1; the calling thread is 0), which owns its Records.
   virtual void compute(size_t i, const Input& in, int worker) = 0;
-  // How many lines compute_batch takes at once.
+  // How many lines compute_batch takes at once (1 .. kMaxStreamBatch).
   virtual int batch() const { return 1; }
   // Lines first .. first + count - 1 (count <= batch()), as compute() on each in turn; ends[k]:
-  // the sizes of text and scratch after line first + k's record.
-  virtual void compute_batch(size_t first, const Input* const* in, int count, int worker,
-                             size_t* text_ends, size_t* scratch_ends);
+  // the sizes of text and scratch after line first + k's record. Returns how many lines are
+  // complete: count, or the failing line's index with its exception in `error`.
+  virtual size_t compute_batch(size_t first, const Input* const* in, int count, int worker,
+                               size_t* text_ends, size_t* scratch_ends, std::exception_ptr& error);
   std::string text, scratch;
 };
 
@@ -141,13 +149,14 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
 // stdin line; then "note: q2 outside its limits" where that applies.
 std::string table_header(const Robot& robot, const CommonOptions& o, const Input& in);
 
-// One block's records as text, and their Observations; the Records are one per worker (hot in
-// its cache), shared by every block.
+// One block's records as text, and their Observations; the Records are Cmd::kMaxBatch per worker
+// (hot in its cache), shared by every block.
 template <class Cmd>
 class StreamBlockWork : public BlockWork {
  public:
   using Record = typename Cmd::Record;
-  using Records = std::vector<std::unique_ptr<Record>>;  // kBatch per worker, made on first use
+  using Records = std::vector<std::unique_ptr<Record>>;  // kMaxBatch per worker, made on use
+  static_assert(1 <= Cmd::kMaxBatch && Cmd::kMaxBatch <= kMaxStreamBatch);
   StreamBlockWork(const Cmd& cmd, const CommonOptions& o, const Robot& robot, Records& records,
                   bool json, bool json_to_scratch, bool table)
       : cmd_(cmd),
@@ -163,28 +172,41 @@ class StreamBlockWork : public BlockWork {
     cmd_.compute(in, r);
     write(i, in, r);
   }
-  int batch() const override { return Cmd::kBatch; }
-  void compute_batch(size_t first, const Input* const* in, int count, int worker, size_t* text_ends,
-                     size_t* scratch_ends) override {
-    if constexpr (Cmd::kBatch > 1) {
-      Record* r[Cmd::kBatch];
+  int batch() const override { return std::min(cmd_.batch(), Cmd::kMaxBatch); }
+  size_t compute_batch(size_t first, const Input* const* in, int count, int worker,
+                       size_t* text_ends, size_t* scratch_ends,
+                       std::exception_ptr& error) override {
+    if constexpr (Cmd::kMaxBatch > 1) {
+      Record* r[Cmd::kMaxBatch];
       for (int k = 0; k < count; ++k) r[k] = &record(worker, k);
-      cmd_.compute_batch(in, r, count);
+      try {
+        cmd_.compute_batch(in, r, count);
+      } catch (...) {
+        // Nothing is written yet: one by one, so that the lines before the failing one are
+        // complete.
+        return BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends, error);
+      }
       for (int k = 0; k < count; ++k) {
-        write(first + static_cast<size_t>(k), *in[k], *r[k]);
+        try {
+          write(first + static_cast<size_t>(k), *in[k], *r[k]);
+        } catch (...) {
+          error = std::current_exception();
+          return static_cast<size_t>(k);
+        }
         text_ends[k] = text.size();
         scratch_ends[k] = scratch.size();
       }
+      return static_cast<size_t>(count);
     } else {
-      BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends);
+      return BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends, error);
     }
   }
   const typename Cmd::Observation& observation(size_t i) const { return observations_[i]; }
 
  private:
-  // Worker's record `slot` (0 .. kBatch-1), made on first use.
+  // Worker's record `slot` (0 .. kMaxBatch-1), made on first use.
   Record& record(int worker, int slot) {
-    std::unique_ptr<Record>& r = records_[static_cast<size_t>(worker * Cmd::kBatch + slot)];
+    std::unique_ptr<Record>& r = records_[static_cast<size_t>(worker * Cmd::kMaxBatch + slot)];
     if (!r) r.reset(new Record(cmd_.make_record()));  // Records may be immovable
     return *r;
   }
@@ -223,7 +245,7 @@ void run_stream_threads(const CommonOptions& o, const Robot& robot, Cmd& cmd, in
   const bool table = !json && summary.records();
   bool first = true;
   const Cmd& c = cmd;
-  typename StreamBlockWork<Cmd>::Records records(static_cast<size_t>(threads * Cmd::kBatch));
+  typename StreamBlockWork<Cmd>::Records records(static_cast<size_t>(threads * Cmd::kMaxBatch));
   colour::enabled();  // decided once, on this thread: the workers only read it (tables)
   for_each_block(
       o, robot, cmd.keys(), out, expect.get(), threads,
@@ -256,7 +278,7 @@ void run_stream(const CommonOptions& o, const Robot& robot, Cmd& cmd) {
   // One configuration (--q) has nothing to share out. A command that computes lines in batches
   // takes the block path on one thread too (lines are batched within a block).
   const int threads = o.q.empty() ? o.stream_threads() : 1;
-  if (threads > 1 || (Cmd::kBatch > 1 && o.q.empty()))
+  if (threads > 1 || (o.q.empty() && cmd.batch() > 1))
     return run_stream_threads(o, robot, cmd, threads);
   Output out;
   JsonWriter w(out.buffer(), o.precision);

@@ -242,40 +242,46 @@ TEST(StreamCli, HugeOptionValuesAreRefusedNamingOptionAndPosition) {
 TEST(StreamCli, RankStreamsInBatchesGiveEachConfigurationsValuesAndStopAtABadLine) {
   // rank computes eight lines at a time (their SVDs side by side). Planar 2R, task vx,vy: the
   // singular values are the roots of s^4 - tr(J^T J) s^2 + det(J)^2, det J = sin q2 (a1 = a2 =
-  // 1). 21 lines, so batches are full, partial and single; every 5th is singular (q2 = 0).
+  // 1). 17 lines: two full batches and a single line; every 5th is singular (q2 = 0).
+  std::vector<std::string> text;
   std::string input;
-  std::vector<std::pair<double, double>> qs;
-  for (int i = 0; i < 21; ++i) {
+  for (int i = 0; i < 17; ++i) {
     const double q1 = -2.5 + 0.23 * i, q2 = i % 5 == 0 ? 0.0 : 2.9 - 0.31 * i;
-    qs.emplace_back(q1, q2);
-    input += std::to_string(q1) + " " + std::to_string(q2) + "\n";
+    text.push_back(std::to_string(q1) + " " + std::to_string(q2));
+    input += text.back() + "\n";
   }
-  const auto r = run_cli({"rank", k2R, "--task=vx,vy", "--format=json"}, input);
+  const std::vector<std::string> args = {"rank", k2R, "--task=vx,vy", "--format=json"};
+  const auto r = run_cli(args, input);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto recs = records(r.out);
-  ASSERT_EQ(recs.size(), qs.size());
-  for (size_t i = 0; i < qs.size(); ++i) {
-    const double q1 = std::stod(std::to_string(qs[i].first)),
-                 q2 = std::stod(std::to_string(qs[i].second));
+  const auto all = lines(r.out);
+  ASSERT_EQ(all.size(), text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    const json rec = json::parse(all[i]);
+    const double q1 = rec["q"][0], q2 = rec["q"][1];
     const J2 j = jacobian_2R(q1, q2);
     const double tr = j.a * j.a + j.b * j.b + j.c * j.c + j.d * j.d, det = std::sin(q2);
     const double root = std::sqrt(std::max(0.0, tr * tr - 4 * det * det));
     const double s1 = std::sqrt((tr + root) / 2), s2 = std::abs(det) / s1;
-    const auto sv = recs[i]["singular_values"].get<std::vector<double>>();
+    const auto sv = rec["singular_values"].get<std::vector<double>>();
     ASSERT_EQ(sv.size(), 2u);
     EXPECT_NEAR(sv[0], s1, 1e-12) << "line " << i + 1;
     EXPECT_NEAR(sv[1], s2, 1e-12) << "line " << i + 1;
-    EXPECT_EQ(recs[i]["rank"], q2 == 0 ? 1 : 2) << "line " << i + 1;
+    EXPECT_EQ(rec["rank"], q2 == 0 ? 1 : 2) << "line " << i + 1;
+    // The same bytes as the configuration alone (--q computes one line, without batches).
+    std::vector<std::string> one = args;
+    one.push_back("--q=" + text[i].substr(0, text[i].find(' ')) + "," +
+                  text[i].substr(text[i].find(' ') + 1));
+    const auto alone = run_cli(one);
+    ASSERT_EQ(alone.exit_code, 0) << alone.err;
+    EXPECT_EQ(alone.out, all[i] + "\n") << "line " << i + 1;
   }
   // A bad line inside the second batch: the ten records before it, nothing after, exit 4.
   std::string bad;
-  for (size_t i = 0; i < qs.size(); ++i)
-    bad += i == 10 ? "0.5 zero\n"
-                   : std::to_string(qs[i].first) + " " + std::to_string(qs[i].second) + "\n";
-  const auto b = run_cli({"rank", k2R, "--task=vx,vy", "--format=json"}, bad);
+  for (size_t i = 0; i < text.size(); ++i) bad += (i == 10 ? "0.5 zero" : text[i]) + "\n";
+  const auto b = run_cli(args, bad);
   EXPECT_EQ(b.exit_code, 4);
   EXPECT_NE(b.err.find("stdin:11"), std::string::npos) << b.err;
-  const auto before = lines(b.out), all = lines(r.out);
+  const auto before = lines(b.out);
   ASSERT_EQ(before.size(), 10u) << b.out;
   for (size_t i = 0; i < before.size(); ++i) EXPECT_EQ(before[i], all[i]);
 }

@@ -5,19 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
 
+#include "../src/batch_lanes.hpp"  // internal to the library, tested here
 #include "moro/analysis.hpp"
 #include "moro/task_analysis.hpp"
 #include "test_singularities_robots.hpp"
-
-#if defined(__x86_64__)
-namespace moro::detail {
-void set_batch_lanes_for_testing(int lanes);  // src/analysis.cpp
-}
-#endif
 
 namespace unity_test_singular_values {
 
@@ -61,8 +57,9 @@ TEST(SingularValueSolver, BitIdenticalToJacobiSVD) {
 TEST(SingularValueSolver, BatchGivesTheBitsOfJacobiSVD) {
   // Batches of every count mix sizes (min(m, n) = 1 .. 6, both QR paths), so lanes of one size
   // are grouped, a lone size takes the scalar sweep, and padding lanes appear; among them
-  // rank-deficient, scaled, symmetric, zero, non-finite and 7 x 7 matrices (the JacobiSVD fallback;
-  // the values of a matrix with a NaN are undefined, so only their count is compared).
+  // rank-deficient, scaled, wide-ranging, symmetric, zero, non-finite and 7 x 7 matrices (the
+  // JacobiSVD fallback; the values of a matrix with a NaN are undefined, so only their count is
+  // compared).
   std::mt19937_64 rng(17);
   std::normal_distribution<double> g;
   std::vector<Eigen::MatrixXd> pool;
@@ -75,19 +72,26 @@ TEST(SingularValueSolver, BatchGivesTheBitsOfJacobiSVD) {
     if (t % 7 == 3) A *= t % 2 ? 1e-150 : 1e150;
     if (t % 11 == 4) A.setZero();
     if (t % 17 == 6 && m == n) A += A.transpose().eval();  // symmetric blocks: no first rotation
+    if (t % 19 == 7)  // entries over 330 decades: subnormal once scaled by the largest
+      for (Eigen::Index i = 0; i < A.size(); ++i)
+        A.data()[i] *= std::pow(10.0, -static_cast<double>(rng() % 330));
     if (t % 13 == 5) A(0, 0) = std::numeric_limits<double>::quiet_NaN();
     pool.push_back(A);
   }
   pool.push_back(Eigen::MatrixXd::Random(7, 7));
   const int capacity = SingularValueSolver::kMaxBatch + 3;
   std::vector<SingularValueSolver> solvers(static_cast<size_t>(capacity));
-#if defined(__x86_64__)
   // Two lanes (SSE2), four and eight (AVX, where the CPU has it: else two again).
+  struct Restore {
+    ~Restore() { detail::set_batch_lanes_for_testing(0); }
+  } restore;
+  const int widest = detail::batch_lanes();
+#if defined(__x86_64__)
+  EXPECT_EQ(widest, __builtin_cpu_supports("avx") ? 8 : 2);
+#endif
   for (const int lanes : {2, 4, 8}) {
     detail::set_batch_lanes_for_testing(lanes);
-#else
-  for (const int lanes : {0}) {
-#endif
+    EXPECT_EQ(detail::batch_lanes(), std::min(lanes, widest));
     for (int round = 0; round < 120; ++round) {
       const int count = 1 + round % capacity;
       std::vector<SingularValueSolver*> s;
@@ -113,9 +117,6 @@ TEST(SingularValueSolver, BatchGivesTheBitsOfJacobiSVD) {
       }
     }
   }
-#if defined(__x86_64__)
-  detail::set_batch_lanes_for_testing(0);
-#endif
 }
 
 TEST(SingularValueSolver, ClosedFormOfAScaledRotation) {
