@@ -237,17 +237,8 @@ void for_each_input(const CommonOptions& o, const Robot& robot, const InputKeys&
 size_t BlockWork::compute_batch(size_t first, const Input* const* in, int count, int worker,
                                 size_t* text_ends, size_t* scratch_ends,
                                 std::exception_ptr& error) {
-  for (int k = 0; k < count; ++k) {
-    try {
-      compute(first + static_cast<size_t>(k), *in[k], worker);
-    } catch (...) {
-      error = std::current_exception();
-      return static_cast<size_t>(k);
-    }
-    text_ends[k] = text.size();
-    scratch_ends[k] = scratch.size();
-  }
-  return static_cast<size_t>(count);
+  return each_line(count, text_ends, scratch_ends, error,
+                   [&](int k) { compute(first + static_cast<size_t>(k), *in[k], worker); });
 }
 
 namespace {

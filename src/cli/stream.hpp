@@ -130,6 +130,25 @@ class BlockWork {
   virtual size_t compute_batch(size_t first, const Input* const* in, int count, int worker,
                                size_t* text_ends, size_t* scratch_ends, std::exception_ptr& error);
   std::string text, scratch;
+
+ protected:
+  // step(k) for k < count, noting the sizes of text and scratch after each; stops at the first
+  // step that throws: returns its index, its exception in `error` (else count).
+  template <class Step>
+  size_t each_line(int count, size_t* text_ends, size_t* scratch_ends, std::exception_ptr& error,
+                   Step step) {
+    for (int k = 0; k < count; ++k) {
+      try {
+        step(k);
+      } catch (...) {
+        error = std::current_exception();
+        return static_cast<size_t>(k);
+      }
+      text_ends[k] = text.size();
+      scratch_ends[k] = scratch.size();
+    }
+    return static_cast<size_t>(count);
+  }
 };
 
 // for_each_input on `threads` (>= 1) threads, the calling one included (it reads and writes, and
@@ -186,17 +205,8 @@ class StreamBlockWork : public BlockWork {
         // complete.
         return BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends, error);
       }
-      for (int k = 0; k < count; ++k) {
-        try {
-          write(first + static_cast<size_t>(k), *in[k], *r[k]);
-        } catch (...) {
-          error = std::current_exception();
-          return static_cast<size_t>(k);
-        }
-        text_ends[k] = text.size();
-        scratch_ends[k] = scratch.size();
-      }
-      return static_cast<size_t>(count);
+      return each_line(count, text_ends, scratch_ends, error,
+                       [&](int k) { write(first + static_cast<size_t>(k), *in[k], *r[k]); });
     } else {
       return BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends, error);
     }
