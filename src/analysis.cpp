@@ -218,14 +218,17 @@ void SingularValueSolver::finish(const double* diagonal, int D) {
   }
 }
 
-const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
-  double w[36];
-  const int D = prepare(A, w);
-  if (D < 0) return values_;
+void SingularValueSolver::finish_alone(double* w, int D) {
   diagonalise(D, w);
   double diagonal[6];
   for (int i = 0; i < D; ++i) diagonal[i] = w[i * D + i];
   finish(diagonal, D);
+}
+
+const Eigen::VectorXd& SingularValueSolver::compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  double w[36];
+  const int D = prepare(A, w);
+  if (D >= 0) finish_alone(w, D);
   return values_;
 }
 
@@ -255,7 +258,7 @@ void SingularValueSolver::compute_batch(SingularValueSolver* const* solvers,
                                         const Eigen::MatrixXd* const* A, int count) {
 #ifdef MORO_JACOBI_LANES_X86
   const int most = detail::batch_lanes();
-  alignas(32) double w[kMaxBatch][36];
+  double w[kMaxBatch][36];
   int D[kMaxBatch];
   for (int start = 0; start < count; start += kMaxBatch) {
     const int size = std::min(count - start, kMaxBatch);
@@ -269,11 +272,8 @@ void SingularValueSolver::compute_batch(SingularValueSolver* const* solvers,
         if (!done[j] && D[j] == D[i]) group[g++] = j;
       const int L = g <= 2 ? 2 : g <= 4 ? 4 : 8;
       const int d = D[i];
-      double diagonal[6];
       if (g == 1) {
-        diagonalise(d, w[i]);
-        for (int k = 0; k < d; ++k) diagonal[k] = w[i][k * d + k];
-        solvers[start + i]->finish(diagonal, d);
+        solvers[start + i]->finish_alone(w[i], d);
         done[i] = true;
         continue;
       }
@@ -285,6 +285,7 @@ void SingularValueSolver::compute_batch(SingularValueSolver* const* solvers,
       else
         detail::jacobi_lanes_avx(L, d, lanes);
       for (int l = 0; l < g; ++l) {
+        double diagonal[6];
         for (int k = 0; k < d; ++k) diagonal[k] = lanes[(k * d + k) * L + l];
         solvers[start + group[l]]->finish(diagonal, d);
         done[group[l]] = true;

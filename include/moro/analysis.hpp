@@ -63,6 +63,8 @@ class SingularValueSolver {
   int prepare(const Eigen::Ref<const Eigen::MatrixXd>& A, double* w);
   // The values from the diagonal of the diagonalised work matrix.
   void finish(const double* diagonal, int D);
+  // The scalar sweep on w (from prepare), then finish.
+  void finish_alone(double* w, int D);
 
   Eigen::MatrixXd scaled_;  // A / max |a_ij|, transposed when A has more columns than rows
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;

@@ -116,12 +116,9 @@ struct RankCmd : StreamHooks {
     fill(r);
   }
 
-  // compute() on each, the same results; values-only SVDs are computed side by side.
+  // compute() on each, the same results, their values-only SVDs side by side (the stream calls it
+  // only where batch() > 1, i.e. values only).
   void compute_batch(const Input* const* in, Record* const* r, int count) const {
-    if (needs_vectors()) {
-      for (int k = 0; k < count; ++k) compute(*in[k], *r[k]);
-      return;
-    }
     TaskAnalysis* a[kMaxBatch] = {};
     const Eigen::VectorXd* q[kMaxBatch] = {};
     for (int k = 0; k < count; ++k) {

@@ -192,16 +192,13 @@ JsonWriter& JsonWriter::end_array() {
 }
 
 JsonWriter& JsonWriter::key(std::string_view name) {
-  // A short key without escapes goes out in one append with its comma and colon: a record has
+  // A short key without escapes goes out in one append with its quotes and colon: a record has
   // a dozen keys, and appending them a character at a time was 10% of a rank stream.
   constexpr size_t kShort = 48;
-  if (name.size() <= kShort && plain_text(name) && !after_key_) {
-    char buf[kShort + 4];
+  separate();
+  if (name.size() <= kShort && plain_text(name)) {
+    char buf[kShort + 3];
     char* p = buf;
-    if (!first_.empty()) {
-      if (!first_.back()) *p++ = ',';
-      first_.back() = false;
-    }
     *p++ = '"';
     std::memcpy(p, name.data(), name.size());
     p += name.size();
@@ -209,7 +206,6 @@ JsonWriter& JsonWriter::key(std::string_view name) {
     *p++ = ':';
     out_.append(buf, static_cast<size_t>(p - buf));
   } else {
-    separate();
     write_string(name);
     out_.push_back(':');
   }

@@ -392,7 +392,7 @@ void for_each_block(const CommonOptions& o, const Robot& robot, const InputKeys&
       }
       std::exception_ptr failed;
       const size_t done =
-          count ? w.compute_batch(b.good, ins, count, worker, text_ends, scratch_ends, failed) : 0;
+          w.compute_batch(b.good, ins, count, worker, text_ends, scratch_ends, failed);
       for (size_t k = 0; k < done; ++k, ++b.good) {
         b.lines[b.good].text_end = text_ends[k];
         b.lines[b.good].scratch_end = scratch_ends[k];

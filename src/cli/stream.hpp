@@ -17,9 +17,9 @@
 //                                                      // record is written
 //     void finish();                      // after the last record (checks such as --fail-if-...)
 //     static constexpr int kMaxBatch = K; // with int batch() const (<= K, per run): above 1,
-//                                         // compute_batch(ins, records, count <= batch())
-//                                         // computes that many lines at once (as compute() on
-//                                         // each in turn), on one thread too
+//                                         // compute_batch(ins, records, count), 2 <= count <=
+//                                         // batch(), computes that many lines at once (as
+//                                         // compute() on each in turn), on one thread too
 //   };
 //
 // run_stream(common, robot, cmd) does the rest, for --q or each stdin line, in order:
@@ -196,6 +196,8 @@ class StreamBlockWork : public BlockWork {
                        size_t* text_ends, size_t* scratch_ends,
                        std::exception_ptr& error) override {
     if constexpr (Cmd::kMaxBatch > 1) {
+      if (count < 2)
+        return BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends, error);
       Record* r[Cmd::kMaxBatch];
       for (int k = 0; k < count; ++k) r[k] = &record(worker, k);
       try {
@@ -207,9 +209,8 @@ class StreamBlockWork : public BlockWork {
       }
       return each_line(count, text_ends, scratch_ends, error,
                        [&](int k) { write(first + static_cast<size_t>(k), *in[k], *r[k]); });
-    } else {
-      return BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends, error);
     }
+    return BlockWork::compute_batch(first, in, count, worker, text_ends, scratch_ends, error);
   }
   const typename Cmd::Observation& observation(size_t i) const { return observations_[i]; }
 
