@@ -38,7 +38,10 @@ add_library(moro STATIC ${MORO_LIB_SOURCES})
 # must round exactly as the scalar sweep, so neither file lets the compiler form FMAs. The AVX
 # lanes are compiled in a file of their own, called only where the CPU has AVX, without the
 # precompiled Eigen header so that nothing of Eigen is compiled for AVX.
-set_source_files_properties(src/analysis.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The forward pass, the Jacobian fill and the sines and cosines have SIMD copies of their own
+# (src/vec3_lanes.hpp, src/sincos_lanes.hpp) under the same rule.
+set_source_files_properties(src/analysis.cpp src/kinematics.cpp src/jacobian.cpp src/sincos.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx MORO_HAVE_MAVX)
 if(MORO_HAVE_MAVX)

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "vec3_lanes.hpp"
+
 namespace moro {
 
 namespace {
@@ -13,22 +15,55 @@ void check_link(const Robot& robot, int k) {
 }
 
 // Columns 1..k of the Jacobian of world point p moving with link k (joints 1..k move it, in
-// both conventions); the rest are zero.
+// both conventions), into J (6 x n, column-major); the rest are zero. Column i: z x (p - o), z
+// for a revolute joint, z and 0 for a prismatic one (z, o: joint i's axis and a point on it).
+MORO_LANES_INLINE void fill_body(const Robot& robot, const Frames& f, const double* p_world, int k,
+                                 double* J) {
+  using detail::Vec3;
+  const int n = robot.dof();
+  const auto& joints = robot.joints();
+  const Vec3 p = detail::load3(p_world);
+  for (int i = 0; i < k; ++i) {
+    const Pose& T = f.joint_frame(i + 1);
+    const Vec3 z = detail::load3(T.R.data() + 6);
+    double* col = J + 6 * i;
+    // A 4-lane store spills one lane into the next value, which a later store writes; the last
+    // column of J has no next value.
+    const bool last = i + 1 == n;
+    if (joints[static_cast<size_t>(i)].type == JointType::Revolute) {
+      detail::store4(col, detail::cross(z, p - detail::load3(T.p.data())));
+      if (last)
+        detail::store3(col + 3, z);
+      else
+        detail::store4(col + 3, z);
+    } else {
+      detail::store4(col, z);
+      col[3] = col[4] = col[5] = 0.0;
+    }
+  }
+}
+
+void fill_baseline(const Robot& robot, const Frames& f, const double* p, int k, double* J) {
+  fill_body(robot, f, p, k, J);
+}
+
+#if MORO_VEC3_AVX2
+__attribute__((target("avx2"))) void fill_avx2(const Robot& robot, const Frames& f,
+                                               const double* p, int k, double* J) {
+  fill_body(robot, f, p, k, J);
+}
+#endif
+
 void fill_columns(const Robot& robot, const Frames& f, const Eigen::Vector3d& p, int k,
                   Jacobian& J) {
   const int n = robot.dof();
   J.resize(6, n);
-  const auto& joints = robot.joints();
-  for (int i = 0; i < k; ++i) {
-    const Eigen::Vector3d z = f.joint_axis(i + 1);
-    if (joints[static_cast<size_t>(i)].type == JointType::Revolute) {
-      J.col(i).head<3>() = z.cross(p - f.joint_origin(i + 1));
-      J.col(i).tail<3>() = z;
-    } else {
-      J.col(i).head<3>() = z;
-      J.col(i).tail<3>().setZero();
-    }
-  }
+#if MORO_VEC3_AVX2
+  if (detail::use_avx2_lanes())
+    fill_avx2(robot, f, p.data(), k, J.data());
+  else
+#endif
+    fill_baseline(robot, f, p.data(), k, J.data());
   if (k < n) J.rightCols(n - k).setZero();
 }
 }  // namespace

@@ -34,6 +34,9 @@ class Frames {
   Eigen::Vector3d joint_axis(int i) const { return z(i - 1 + axis_shift_); }
   // A point of joint i's axis (i = 1..n) in the world: o_{i-1} (classic) or o_i (modified).
   const Eigen::Vector3d& joint_origin(int i) const { return r_o(i - 1 + axis_shift_); }
+  // World pose of the frame whose z axis is joint i's axis and whose origin lies on it
+  // (i = 1..n): {i-1} (classic) or {i} (modified DH).
+  const Pose& joint_frame(int i) const { return T_wi(i - 1 + axis_shift_); }
   // World pose of the tool frame: base * T_0^n * tool.
   const Pose& T_tool() const { return tool_; }
 
