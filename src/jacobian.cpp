@@ -21,7 +21,7 @@ MORO_LANES_INLINE void fill_body(const Robot& robot, const Frames& f, const doub
                                  double* J) {
   using detail::Vec3;
   const int n = robot.dof();
-  const auto& joints = robot.joints();
+  const detail::ChainRow* rows = detail::chain_rows(robot);
   const Vec3 p = detail::load3(p_world);
   for (int i = 0; i < k; ++i) {
     const Pose& T = f.joint_frame(i + 1);
@@ -30,7 +30,7 @@ MORO_LANES_INLINE void fill_body(const Robot& robot, const Frames& f, const doub
     // A 4-lane store spills one lane into the next value, which a later store writes; the last
     // column of J has no next value.
     const bool last = i + 1 == n;
-    if (joints[static_cast<size_t>(i)].type == JointType::Revolute) {
+    if (!(rows[i].flags & detail::ChainRow::kPrismatic)) {
       detail::store4(col, detail::cross(z, p - detail::load3(T.p.data())));
       if (last)
         detail::store3(col + 3, z);

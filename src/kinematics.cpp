@@ -39,31 +39,29 @@ Eigen::Matrix4d Pose::matrix() const {
 }
 
 namespace {
-// cos/sin of theta_i = q + offset from sq = sin q, cq = cos q, by the angle-addition formula so
-// that an exact offset (say pi/2) stays exact at q = 0. A zero offset (the usual case) needs no
-// addition.
-MORO_LANES_INLINE void joint_angle(double sq, double cq, const Robot::Trig& t, double& c,
-                                   double& s) {
-  if (t.st == 0 && t.ct == 1) {
-    c = cq;
-    s = sq;
+using detail::ChainRow;
+
+// cos/sin of theta_i and d_i of row r at joint value q, given sq = sin q and cq = cos q; has_d:
+// d_i != 0. A theta offset goes in by the angle-addition formula so that an exact offset (say
+// pi/2) stays exact at q = 0; a zero offset (the usual case) needs no addition.
+MORO_LANES_INLINE void joint_values(const ChainRow& r, double q, double sq, double cq, double& ct,
+                                    double& st, double& d, bool& has_d) {
+  if (r.flags & ChainRow::kPrismatic) {
+    ct = r.ct;
+    st = r.st;
+    d = q + r.d;
+    has_d = d != 0;
     return;
   }
-  c = cq * t.ct - sq * t.st;
-  s = sq * t.ct + cq * t.st;
-}
-
-// cos/sin of theta_i and d_i of row j at joint value q, given sq = sin q and cq = cos q.
-MORO_LANES_INLINE void joint_values(const DHJoint& j, const Robot::Trig& t, double q, double sq,
-                                    double cq, double& ct, double& st, double& d) {
-  if (j.type == JointType::Revolute) {
-    joint_angle(sq, cq, t, ct, st);
-    d = j.d;
+  if (r.flags & ChainRow::kOffset) {
+    ct = cq * r.ct - sq * r.st;
+    st = sq * r.ct + cq * r.st;
   } else {
-    ct = t.ct;
-    st = t.st;
-    d = q + j.d;
+    ct = cq;
+    st = sq;
   }
+  d = r.d;
+  has_d = r.flags & ChainRow::kHasD;
 }
 
 // The pose of the frame being built, its rotation's columns and its origin in world axes, kept
@@ -81,26 +79,26 @@ MORO_LANES_INLINE void store_pose(const Columns& f, Pose& T) {
 }
 
 // R_i = R_{i-1} Rz(theta) Rx(alpha) and p_i = p_{i-1} + d z_{i-1} + a x_i, column by column
-// (never a 4x4 product). Twists of 0 and +-pi/2 are exact in Trig (sa or ca is 0), so their
+// (never a 4x4 product). Twists of 0 and +-pi/2 are exact in ChainRow (sa or ca is 0), so their
 // branches drop only products with an exact 0 or 1: the same values, fewer flops.
-MORO_LANES_INLINE void dh_step(double ct, double st, const Robot::Trig& t, double a, double d,
+MORO_LANES_INLINE void dh_step(const ChainRow& r, double ct, double st, double d, bool has_d,
                                Columns& f) {
   using detail::Vec3;
   const Vec3 x = ct * f.x + st * f.y;
   const Vec3 yr = ct * f.y - st * f.x;
   Vec3 y, z;
-  if (t.sa == 0) {
-    y = t.ca * yr;
-    z = t.ca * f.z;
-  } else if (t.ca == 0) {
-    y = t.sa * f.z;
-    z = -t.sa * yr;
+  if (r.flags & ChainRow::kTwistSin0) {
+    y = r.ca * yr;
+    z = r.ca * f.z;
+  } else if (r.flags & ChainRow::kTwistCos0) {
+    y = r.sa * f.z;
+    z = -r.sa * yr;
   } else {
-    y = t.ca * yr + t.sa * f.z;
-    z = t.ca * f.z - t.sa * yr;
+    y = r.ca * yr + r.sa * f.z;
+    z = r.ca * f.z - r.sa * yr;
   }
-  if (d != 0) f.p += d * f.z;
-  if (a != 0) f.p += a * x;
+  if (has_d) f.p += d * f.z;
+  if (r.flags & ChainRow::kHasA) f.p += r.a * x;
   f.x = x;
   f.y = y;
   f.z = z;
@@ -108,22 +106,22 @@ MORO_LANES_INLINE void dh_step(double ct, double st, const Robot::Trig& t, doubl
 
 // Modified (Craig) DH: R_i = R_{i-1} Rx(alpha) Rz(theta) and p_i = p_{i-1} + a x_{i-1} + d z_i,
 // column by column, with the same exact-twist branches as dh_step.
-MORO_LANES_INLINE void mdh_step(double ct, double st, const Robot::Trig& t, double a, double d,
+MORO_LANES_INLINE void mdh_step(const ChainRow& r, double ct, double st, double d, bool has_d,
                                 Columns& f) {
   using detail::Vec3;
   Vec3 y, z;  // y and z of Rx(alpha) applied to {i-1}
-  if (t.sa == 0) {
-    y = t.ca * f.y;
-    z = t.ca * f.z;
-  } else if (t.ca == 0) {
-    y = t.sa * f.z;
-    z = -t.sa * f.y;
+  if (r.flags & ChainRow::kTwistSin0) {
+    y = r.ca * f.y;
+    z = r.ca * f.z;
+  } else if (r.flags & ChainRow::kTwistCos0) {
+    y = r.sa * f.z;
+    z = -r.sa * f.y;
   } else {
-    y = t.ca * f.y + t.sa * f.z;
-    z = t.ca * f.z - t.sa * f.y;
+    y = r.ca * f.y + r.sa * f.z;
+    z = r.ca * f.z - r.sa * f.y;
   }
-  if (a != 0) f.p += a * f.x;
-  if (d != 0) f.p += d * z;
+  if (r.flags & ChainRow::kHasA) f.p += r.a * f.x;
+  if (has_d) f.p += d * z;
   const Vec3 x = ct * f.x + st * y;
   f.y = ct * y - st * f.x;
   f.x = x;
@@ -137,7 +135,7 @@ MORO_LANES_INLINE void mdh_step(double ct, double st, const Robot::Trig& t, doub
 template <bool kInlineLanes>
 MORO_LANES_INLINE void chain_body(const Robot& robot, const double* q, Pose* T, Pose& tool) {
   const int n = robot.dof();
-  const auto& joints = robot.joints();
+  const ChainRow* rows = detail::chain_rows(robot);
   // The columns of the base transform, whose bottom row (0 0 0 1) fills lane 3.
   const double* base = robot.base().matrix().data();
   Columns f{detail::load4(base), detail::load4(base + 4), detail::load4(base + 8),
@@ -146,6 +144,7 @@ MORO_LANES_INLINE void chain_body(const Robot& robot, const double* q, Pose* T, 
   constexpr int kBlock = 16;
   double sq[kBlock], cq[kBlock];
   double ct, st, d;
+  bool has_d;
   for (int b = 0; b < n; b += kBlock) {
     const int m = std::min(kBlock, n - b);
     if constexpr (kInlineLanes) {
@@ -156,18 +155,14 @@ MORO_LANES_INLINE void chain_body(const Robot& robot, const double* q, Pose* T, 
     }
     if (robot.convention() == Convention::Classic) {
       for (int i = b; i < b + m; ++i) {
-        const DHJoint& j = joints[static_cast<size_t>(i)];
-        const Robot::Trig& t = robot.trig(i);
-        joint_values(j, t, q[i], sq[i - b], cq[i - b], ct, st, d);
-        dh_step(ct, st, t, j.a, d, f);
+        joint_values(rows[i], q[i], sq[i - b], cq[i - b], ct, st, d, has_d);
+        dh_step(rows[i], ct, st, d, has_d, f);
         store_pose(f, T[i + 1]);
       }
     } else {
       for (int i = b; i < b + m; ++i) {
-        const DHJoint& j = joints[static_cast<size_t>(i)];
-        const Robot::Trig& t = robot.trig(i);
-        joint_values(j, t, q[i], sq[i - b], cq[i - b], ct, st, d);
-        mdh_step(ct, st, t, j.a, d, f);
+        joint_values(rows[i], q[i], sq[i - b], cq[i - b], ct, st, d, has_d);
+        mdh_step(rows[i], ct, st, d, has_d, f);
         store_pose(f, T[i + 1]);
       }
     }

@@ -99,7 +99,22 @@ Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometr
     exact_sincos(j.alpha, t.sa, t.ca);
     exact_sincos(j.theta, t.st, t.ct);
     trig_.push_back(t);
+    using detail::ChainRow;
+    unsigned flags = 0;
+    if (j.type == JointType::Prismatic) flags |= ChainRow::kPrismatic;
+    if (j.type == JointType::Revolute && !(t.st == 0 && t.ct == 1)) flags |= ChainRow::kOffset;
+    if (t.sa == 0)
+      flags |= ChainRow::kTwistSin0;
+    else if (t.ca == 0)
+      flags |= ChainRow::kTwistCos0;
+    if (j.a != 0) flags |= ChainRow::kHasA;
+    if (j.type == JointType::Revolute && j.d != 0) flags |= ChainRow::kHasD;
+    chain_.push_back(ChainRow{t.ca, t.sa, t.ct, t.st, j.a, j.d, flags});
   }
+}
+
+const detail::ChainRow* detail::chain_rows(const Robot& robot) {
+  return robot.chain_.data();
 }
 
 const DHJoint& Robot::joint(int i) const {

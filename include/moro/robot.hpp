@@ -37,6 +37,29 @@ struct DHJoint {
   std::string name;
 };
 
+class Robot;
+
+namespace detail {
+// One DH row as the forward pass and the Jacobian fill read it (internal to the library): the
+// row's constants in one record, and bits for the products that are exact zeros or ones, so
+// that the per-joint branches test bits instead of comparing doubles.
+struct ChainRow {
+  enum : unsigned {
+    kPrismatic = 1,  // the joint slides: theta fixed, d_i = q + d
+    kOffset = 2,     // revolute, with a theta offset whose cos is not exactly 1 or sin not 0
+    kTwistSin0 = 4,  // sin alpha is exactly 0
+    kTwistCos0 = 8,  // cos alpha is exactly 0 (and sin alpha not)
+    kHasA = 16,      // a != 0
+    kHasD = 32,      // revolute and d != 0 (a prismatic d_i is tested at each configuration)
+  };
+  double ca, sa, ct, st;  // as Robot::Trig
+  double a, d;
+  unsigned flags;
+};
+// The robot's rows 0..n-1.
+const ChainRow* chain_rows(const Robot& robot);
+}  // namespace detail
+
 // An immutable, validated serial robot. Joints and links are numbered 1..n as in the DH table;
 // frame {0} is the base frame, placed in the world by base(); the tool frame is tool() in {n}.
 // Frame {k} is fixed to link k in both conventions; joint i's axis is z_{i-1} (classic) or z_i
@@ -77,6 +100,8 @@ class Robot {
  private:
   std::vector<DHJoint> joints_;
   std::vector<Trig> trig_;
+  std::vector<detail::ChainRow> chain_;
+  friend const detail::ChainRow* detail::chain_rows(const Robot& robot);
   std::string name_;
   Eigen::Isometry3d base_;
   Eigen::Isometry3d tool_;
