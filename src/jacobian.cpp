@@ -23,15 +23,16 @@ MORO_LANES_INLINE void fill_body(const Robot& robot, const Frames& f, const doub
   const int n = robot.dof();
   const detail::ChainRow* rows = detail::chain_rows(robot);
   const Vec3 p = detail::load3(p_world);
+  const Pose* frames = &f.joint_frame(1);  // joint i + 1's frame is frames[i]
   for (int i = 0; i < k; ++i) {
-    const Pose& T = f.joint_frame(i + 1);
-    const Vec3 z = detail::load3(T.R.data() + 6);
+    const Vec3 z = detail::load3(frames[i].R.data() + 6);
+    const Vec3 o = detail::load3(frames[i].p.data());
     double* col = J + 6 * i;
     // A 4-lane store spills one lane into the next value, which a later store writes; the last
     // column of J has no next value.
     const bool last = i + 1 == n;
     if (!(rows[i].flags & detail::ChainRow::kPrismatic)) {
-      detail::store4(col, detail::cross(z, p - detail::load3(T.p.data())));
+      detail::store4(col, detail::cross(z, p - o));
       if (last)
         detail::store3(col + 3, z);
       else

@@ -70,9 +70,12 @@ struct Columns {
   detail::Vec3 x, y, z, p;
 };
 
+// The 4-lane stores put lane 3 on R(0,1) and R(0,2), which the next store writes. (Wider stores
+// spanning z and p measured slower: the Jacobian's loads of z and p then straddle two stores and
+// cannot be forwarded from them.)
 MORO_LANES_INLINE void store_pose(const Columns& f, Pose& T) {
   double* R = T.R.data();
-  detail::store4(R, f.x);  // lane 3 lands on R(0,1), written next
+  detail::store4(R, f.x);
   detail::store4(R + 3, f.y);
   detail::store3(R + 6, f.z);
   detail::store3(T.p.data(), f.p);

@@ -113,10 +113,6 @@ Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometr
   }
 }
 
-const detail::ChainRow* detail::chain_rows(const Robot& robot) {
-  return robot.chain_.data();
-}
-
 const DHJoint& Robot::joint(int i) const {
   if (i < 1 || i > dof())
     throw std::out_of_range("expected a joint number in 1.." + std::to_string(dof()) + ", got " +

@@ -27,7 +27,11 @@ typedef double Vec3 __attribute__((vector_size(32)));
 
 // Loads a[0..2], lane 3 = 0. Never reads a[3]: a may be the last 3 doubles of an object.
 MORO_LANES_INLINE Vec3 load3(const double* a) {
-  return Vec3{a[0], a[1], a[2], 0.0};
+  typedef double Half __attribute__((vector_size(16)));
+  Half lo;
+  std::memcpy(&lo, a, sizeof lo);
+  const Half hi = {a[2], 0.0};
+  return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
 }
 
 // Loads a[0..3] (a[3] must exist): a column of a 4 x 4 transform, lane 3 its bottom row.

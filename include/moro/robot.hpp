@@ -57,7 +57,7 @@ struct ChainRow {
   unsigned flags;
 };
 // The robot's rows 0..n-1.
-const ChainRow* chain_rows(const Robot& robot);
+inline const ChainRow* chain_rows(const Robot& robot);
 }  // namespace detail
 
 // An immutable, validated serial robot. Joints and links are numbered 1..n as in the DH table;
@@ -109,6 +109,10 @@ class Robot {
   bool has_tool_ = false;
   Convention convention_ = Convention::Classic;
 };
+
+inline const detail::ChainRow* detail::chain_rows(const Robot& robot) {
+  return robot.chain_.data();
+}
 
 // cos/sin of x with results made exact at multiples of pi/2 (within 1e-12 rad).
 void exact_sincos(double x, double& s, double& c);
