@@ -58,7 +58,7 @@ __attribute__((target("avx2"))) void fill_avx2(const Robot& robot, const Frames&
 void fill_columns(const Robot& robot, const Frames& f, const Eigen::Vector3d& p, int k,
                   Jacobian& J) {
   const int n = robot.dof();
-  J.resize(6, n);
+  if (J.cols() != n) J.resize(6, n);
 #if MORO_VEC3_AVX2
   if (detail::use_avx2_lanes())
     fill_avx2(robot, f, p.data(), k, J.data());

@@ -11,19 +11,27 @@
 namespace moro {
 
 namespace detail {
-namespace {
-std::atomic<bool> avx2_lanes_off{false};
-}
-bool use_avx2_lanes() {
+std::atomic<int> avx2_lanes_state{-1};
+
+bool ask_avx2_lanes() {
 #if MORO_VEC3_AVX2
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  return has_avx2 && !avx2_lanes_off.load(std::memory_order_relaxed);
+  const bool has = __builtin_cpu_supports("avx2");
 #else
-  return false;
+  const bool has = false;
 #endif
+  int unknown = -1;
+  // A test that turned the copies off before the first call keeps them off.
+  avx2_lanes_state.compare_exchange_strong(unknown, has ? 1 : 0, std::memory_order_relaxed);
+  return avx2_lanes_state.load(std::memory_order_relaxed) > 0;
 }
+
 void set_avx2_lanes_for_testing(bool enabled) {
-  avx2_lanes_off.store(!enabled, std::memory_order_relaxed);
+#if MORO_VEC3_AVX2
+  const bool has = __builtin_cpu_supports("avx2");
+#else
+  const bool has = false;
+#endif
+  avx2_lanes_state.store(enabled && has ? 1 : 0, std::memory_order_relaxed);
 }
 }  // namespace detail
 

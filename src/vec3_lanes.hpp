@@ -7,6 +7,7 @@
 // AVX2 copy where the CPU has it: the same bits either way.
 #pragma once
 
+#include <atomic>
 #include <cstring>
 
 // Vec3 values are passed only between always-inlined functions: no ABI is involved.
@@ -67,8 +68,14 @@ MORO_LANES_INLINE Vec3 cross(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-// True where the AVX2 copies run: the CPU has AVX2 and no test turned them off.
-bool use_avx2_lanes();
+// 1 where the AVX2 copies run (the CPU has AVX2 and no test turned them off), 0 where they do
+// not, -1 before the first question. Inline: the forward pass asks on every call.
+extern std::atomic<int> avx2_lanes_state;
+bool ask_avx2_lanes();
+inline bool use_avx2_lanes() {
+  const int state = avx2_lanes_state.load(std::memory_order_relaxed);
+  return state < 0 ? ask_avx2_lanes() : state > 0;
+}
 // Tests run both copies: false turns the AVX2 copies off, true gives the CPU's answer again.
 void set_avx2_lanes_for_testing(bool enabled);
 
