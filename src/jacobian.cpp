@@ -49,8 +49,8 @@ void fill_baseline(const Robot& robot, const Frames& f, const double* p, int k, 
 }
 
 #if MORO_VEC3_AVX2
-__attribute__((target("avx2"))) void fill_avx2(const Robot& robot, const Frames& f,
-                                               const double* p, int k, double* J) {
+__attribute__((target("avx2"))) void fill_avx2(const Robot& robot, const Frames& f, const double* p,
+                                               int k, double* J) {
   fill_body(robot, f, p, k, J);
 }
 #endif

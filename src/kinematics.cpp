@@ -139,10 +139,10 @@ MORO_LANES_INLINE void mdh_step(const ChainRow& r, double ct, double st, double 
   f.z = z;
 }
 
-// Frames {0}..{n} at q (the base, then one DH row at a time). The sines and cosines of a block of joint
-// values first, side by side (they do not depend on the chain), then the serial frame updates.
-// One convention branch per block, not per joint. kInlineLanes: the sines and cosines inlined, 4
-// lanes at a time (the AVX2 copy), else sincos_batch.
+// Frames {0}..{n} at q (the base, then one DH row at a time). The sines and cosines of a block of
+// joint values first, side by side (they do not depend on the chain), then the serial frame
+// updates. One convention branch per block, not per joint. kInlineLanes: the sines and cosines
+// inlined, 4 lanes at a time (the AVX2 copy), else sincos_batch.
 template <bool kInlineLanes>
 MORO_LANES_INLINE void chain_body(const Robot& robot, const double* q, Pose* T, Pose& tool) {
   const int n = robot.dof();

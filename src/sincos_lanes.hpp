@@ -1,6 +1,6 @@
 // The lanes of sincos_batch (src/sincos.cpp), for the forward pass to inline into its AVX2 copy.
-// Two angles per SSE2 register, four per AVX2 register: a branch-free reduction to [-pi/4, pi/4] and
-// Taylor kernels (polynomials by Estrin's scheme: a shorter dependency chain than Horner's).
+// Two angles per SSE2 register, four per AVX2 register: a branch-free reduction to [-pi/4, pi/4]
+// and Taylor kernels (polynomials by Estrin's scheme: a shorter dependency chain than Horner's).
 // glibc's sincos costs about 120 instructions and a mispredicted range branch per call; the
 // forward pass needs the sine and cosine of every joint angle, and those are independent, so
 // they are computed here side by side before the serial chain of frame updates.
@@ -73,9 +73,8 @@ constexpr double kCos[8] = {
 
 // sin and cos of L angles with |x| < kSincosVectorBound.
 template <int L>
-MORO_LANES_INLINE void sincos_lanes(const typename Lanes<L>::D& x,
-                                                        typename Lanes<L>::D& s_out,
-                                                        typename Lanes<L>::D& c_out) {
+MORO_LANES_INLINE void sincos_lanes(const typename Lanes<L>::D& x, typename Lanes<L>::D& s_out,
+                                    typename Lanes<L>::D& c_out) {
   using D = typename Lanes<L>::D;
   using I = typename Lanes<L>::I;
   const D t = x * kTwoOverPi + kRoundMagic;

@@ -6,6 +6,10 @@
 #include <cstdint>
 #include <cstring>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #ifdef MORO_HAVE_DRAGONBOX
 #include <dragonbox/dragonbox.h>
 #endif
@@ -28,96 +32,145 @@ inline void write8(char* p, std::uint32_t v) {  // v < 10^8, exactly 8 digits
   write4(p + 4, v % 10000);
 }
 
+constexpr std::uint64_t kPow10[] = {1,
+                                    10,
+                                    100,
+                                    1000,
+                                    10000,
+                                    100000,
+                                    1000000,
+                                    10000000,
+                                    100000000,
+                                    1000000000,
+                                    10000000000,
+                                    100000000000,
+                                    1000000000000,
+                                    10000000000000,
+                                    100000000000000,
+                                    1000000000000000,
+                                    10000000000000000,
+                                    100000000000000000};
+
 // Number of decimal digits of s, 1 <= s < 10^17.
 inline int digit_count(std::uint64_t s) {
-  static constexpr std::uint64_t kPow10[] = {1,
-                                             10,
-                                             100,
-                                             1000,
-                                             10000,
-                                             100000,
-                                             1000000,
-                                             10000000,
-                                             100000000,
-                                             1000000000,
-                                             10000000000,
-                                             100000000000,
-                                             1000000000000,
-                                             10000000000000,
-                                             100000000000000,
-                                             1000000000000000,
-                                             10000000000000000,
-                                             100000000000000000};
   const int t = (64 - __builtin_clzll(s)) * 1233 >> 12;  // floor(log10(2^bits))
   return t + (s >= kPow10[t]);
 }
 
-// Writes the n digits of s (< 10^17) to q[0..n): 17 zero-padded digits ending at q + n, so the
-// padding lands in q[n-17..0), which the caller overwrites or ignores. Stores only: reading
-// back bytes just stored in other sizes would stall on store forwarding.
-inline void write_digits(char* q, std::uint64_t s, int n) {
-  char* d = q + n - 17;
-  d[0] = static_cast<char>('0' + s / 10000000000000000u);
-  write8(d + 1, static_cast<std::uint32_t>(s / 100000000 % 100000000));
-  write8(d + 9, static_cast<std::uint32_t>(s % 100000000));
+// The text is written with stores only, front to back, never read back: a load of bytes just
+// stored in other sizes cannot be forwarded from the stores and waits for them (that, and a
+// copy of the finished text, was most of the time of a number).
+
+// Writes digits 2..17 of d (d < 10^17, 17 digits with leading zeros) at q[0..16).
+inline void write16(char* q, std::uint64_t d) {
+  const std::uint64_t r = d % 10000000000000000u;
+#ifdef __SSE2__
+  // All 16 digits side by side in one register, one 16-byte store: a quarter of the instructions
+  // of pairs from a table. Each step splits every number of a lane in two by a multiply-high
+  // with a rounded-up reciprocal, exact in the range noted (tests/unit/test_json_number.cpp).
+  const __m128i v = _mm_set_epi64x(static_cast<long long>(r % 100000000),
+                                   static_cast<long long>(r / 100000000));  // two 8-digit halves
+  // 4 + 4 digits: q = v * ceil(2^45 / 10^4) >> 45 for v < 10^8.
+  const __m128i q4 = _mm_srli_epi64(_mm_mul_epu32(v, _mm_set1_epi64x(0xd1b71759)), 45);
+  const __m128i r4 = _mm_sub_epi32(v, _mm_mul_epu32(q4, _mm_set1_epi64x(10000)));
+  // The four 4-digit numbers in order in 16-bit lanes 0-3.
+  const __m128i x = _mm_shuffle_epi32(_mm_or_si128(q4, _mm_slli_epi64(r4, 16)), 0xd8);
+  // 2 + 2 digits: q = (x * 5243 >> 19) for x < 10^4, as a 16-bit multiply-high by 5243 * 8.
+  const __m128i q2 = _mm_srli_epi16(_mm_mulhi_epu16(x, _mm_set1_epi16(-23592)), 6);  // 41944
+  const __m128i r2 = _mm_sub_epi16(x, _mm_mullo_epi16(q2, _mm_set1_epi16(100)));
+  const __m128i y = _mm_unpacklo_epi16(q2, r2);  // the eight 2-digit numbers in order
+  // Tens and units: t = y * 103 >> 10 for y < 100.
+  const __m128i t = _mm_srli_epi16(_mm_mullo_epi16(y, _mm_set1_epi16(103)), 10);
+  const __m128i u = _mm_sub_epi16(y, _mm_mullo_epi16(t, _mm_set1_epi16(10)));
+  const __m128i digits = _mm_or_si128(t, _mm_slli_epi16(u, 8));  // bytes: t0 u0 t1 u1 ...
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(q), _mm_add_epi8(digits, _mm_set1_epi8('0')));
+#else
+  write8(q, static_cast<std::uint32_t>(r / 100000000));
+  write8(q + 8, static_cast<std::uint32_t>(r % 100000000));
+#endif
 }
 
-// The text std::to_chars(first, last, v) writes (shortest round-trip digits, fixed or scientific
-// whichever is shorter, fixed on ties), with the digits from Dragonbox: about 27 ns a number
-// against 45 for libstdc++'s Ryu path. Returns nullptr where that text is not simply the digits
-// laid out: zero, and |v| >= 2^53 (fixed there prints the exact integer, not digits and zeros).
-// p must have 17 writable bytes before it and 32 after.
-char* shortest_chars(char* p, double v) {
-  if (v == 0 || std::abs(v) >= 0x1p53) return nullptr;
+// Writes the n digits of s (< 10^17) at q, then 17 - n zeros past them, which the caller's end
+// leaves out (q needs 17 writable bytes).
+__attribute__((always_inline)) inline void write_digits(char* q, std::uint64_t s, int n) {
+  const std::uint64_t d = s * kPow10[17 - n];
+  q[0] = static_cast<char>('0' + d / 10000000000000000u);
+  write16(q + 1, d);
+}
+
+// Whether shortest_chars lays out v's digits: v is not 0 and |v| < 2^53 (false for inf and NaN).
+inline bool has_shortest_digits(double v) {
+  return v != 0 && std::abs(v) < 0x1p53;
+}
+
+// Shortest digits of v (has_shortest_digits(v)): v = (-1)^negative * significand * 10^exponent.
+struct Decimal {
+  std::uint64_t significand;
+  int exponent;
+  bool negative;
+};
+inline Decimal decimal(double v) {
   const auto dec = jkj::dragonbox::to_decimal(v);
+  return {dec.significand, dec.exponent, dec.is_negative};
+}
+
+// The text of `dec` laid out as std::to_chars does; p needs 40 writable bytes.
+char* layout(char* p, const Decimal& dec) {
   const std::uint64_t s = dec.significand;
   const int n = digit_count(s);
   const int x = dec.exponent + n - 1;  // v = d.ddd * 10^x
   const int ax = x < 0 ? -x : x;
   const int sci_len = n + (n > 1) + 2 + (ax >= 100 ? 3 : 2);
   const int fixed_len = x >= n - 1 ? x + 1 : x >= 0 ? n + 1 : n + 1 - x;
-  char* const start = p;
-  p += dec.is_negative;
-  char* end;
-  if (fixed_len <= sci_len && x >= n - 1) {  // an integer below 2^53: its digits, then zeros
+  *p = '-';  // kept only if negative: no branch on the sign, it is as random as data
+  p += dec.negative;
+  if (fixed_len <= sci_len && x >= n - 1) {  // an integer below 2^53 (x <= 15): digits, zeros
     write_digits(p, s, n);
-    for (int i = n; i <= x; ++i) p[i] = '0';
-    end = p + x + 1;
-  } else if (fixed_len <= sci_len && x >= 0) {  // ddd.ddd: digits moved left by one for the point
-    write_digits(p + 1, s, n);
-    for (int i = 0; i <= x; ++i) p[i] = p[i + 1];
-    p[x + 1] = '.';
-    end = p + n + 1;
-  } else if (fixed_len <= sci_len) {  // 0.000ddd (at most 3 zeros: else scientific is shorter)
-    write_digits(p + 1 - x, s, n);
-    p[0] = '0';
-    p[1] = '.';
-    for (int i = 2; i < 1 - x; ++i) p[i] = '0';
-    end = p + 1 - x + n;
-  } else {  // d.ddde+xx
-    write_digits(p + 1, s, n);
-    p[0] = p[1];
-    if (n > 1) {
-      p[1] = '.';
-      end = p + n + 1;
-    } else {
-      end = p + 1;
-    }
-    *end++ = 'e';
-    *end++ = x < 0 ? '-' : '+';
-    if (ax >= 100) *end++ = static_cast<char>('0' + ax / 100);
-    *end++ = static_cast<char>('0' + ax / 10 % 10);
-    *end++ = static_cast<char>('0' + ax % 10);
+    return p + x + 1;
   }
-  *start = dec.is_negative ? '-' : *start;  // no branch on the sign: it is as random as data
-  return end;
+  if (fixed_len <= sci_len && x < 0) {  // 0.000ddd (at most 3 zeros: else scientific is shorter)
+    std::memcpy(p, "0.000", 5);
+    write_digits(p + 1 - x, s, n);
+    return p + 1 - x + n;
+  }
+  // d.ddd (fixed with x = 0, or scientific) or ddd.ddd: the first x + 1 digits, the point, the
+  // rest.
+  const int lead = fixed_len <= sci_len ? x + 1 : 1;
+  char* end;
+  if (lead == 1) {
+    const std::uint64_t d = s * kPow10[17 - n];
+    p[0] = static_cast<char>('0' + d / 10000000000000000u);
+    p[1] = '.';
+    write16(p + 2, d);
+    end = n > 1 ? p + n + 1 : p + 1;
+  } else {  // |v| >= 10 with a fraction: the integer part and the fraction apart
+    const std::uint64_t scale = kPow10[n - lead];
+    write_digits(p, s / scale, lead);
+    write_digits(p + lead, s % scale + scale, n - lead + 1);  // a leading 1 keeps the zeros
+    p[lead] = '.';                                            // over that 1
+    end = p + n + 1;
+  }
+  if (fixed_len <= sci_len) return end;
+  *end++ = 'e';
+  *end++ = x < 0 ? '-' : '+';
+  if (ax >= 100) *end++ = static_cast<char>('0' + ax / 100);
+  std::memcpy(end, kPairs + 2 * (ax % 100), 2);
+  return end + 2;
+}
+
+// The text std::to_chars(first, last, v) writes (shortest round-trip digits, fixed or scientific
+// whichever is shorter, fixed on ties), with the digits from Dragonbox. Returns nullptr where
+// that text is not simply the digits laid out: zero, and |v| >= 2^53 (fixed there prints the
+// exact integer, not digits and zeros). p needs 40 writable bytes; the text is at most 24.
+char* shortest_chars(char* p, double v) {
+  return has_shortest_digits(v) ? layout(p, decimal(v)) : nullptr;
 }
 }  // namespace
 #endif
 
 namespace {
 // Writes the text of v (as append_number) at dst and returns its end. The text is at most 48
-// bytes (24 in the shortest form); dst needs room for it and for at least 32 bytes.
+// bytes (24 in the shortest form); dst needs room for it and for at least 40 bytes.
 inline char* put_number(char* dst, double v, int precision) {
   if (!std::isfinite(v)) {
     std::memcpy(dst, "null", 4);
@@ -128,25 +181,47 @@ inline char* put_number(char* dst, double v, int precision) {
     *dst = '0';
     return dst + 1;
   }
-  char space[80];
-  char* const buf = space + 24;  // room before it for shortest_chars' digit padding
-  char* end = nullptr;
 #ifdef MORO_HAVE_DRAGONBOX
-  if (precision == 0) end = shortest_chars(buf, v);
+  if (precision == 0)
+    if (char* end = shortest_chars(dst, v)) return end;
 #endif
-  if (!end)
-    end = precision > 0 ? std::to_chars(buf, buf + 48, v, std::chars_format::general, precision).ptr
-                        : std::to_chars(buf, buf + 48, v).ptr;
-  // A fixed-size copy (two 16-byte moves) instead of one of the text's length.
-  std::memcpy(dst, buf, 32);
-  if (end - buf > 32) std::memcpy(dst + 32, buf + 32, static_cast<size_t>(end - buf - 32));
-  return dst + (end - buf);
+  return precision > 0 ? std::to_chars(dst, dst + 48, v, std::chars_format::general, precision).ptr
+                       : std::to_chars(dst, dst + 48, v).ptr;
 }
 
 // Numbers of a row per append: one bounds check and copy into the string instead of one per
 // number (the appends were 11% of a JSON Jacobian stream).
 constexpr Eigen::Index kRowChunk = 16;
 constexpr size_t kNumberRoom = 56;  // per number: a comma and at most 48 bytes of text
+
+// Writes v[0], v[stride], ... (count <= kRowChunk numbers) as "a,b,c" at dst and returns the end;
+// dst needs kNumberRoom bytes a number. The shortest digits of all numbers are found first, then
+// laid out: a number's place depends on the length of the one before it, so one at a time the
+// whole digit search would wait for the number before; found first, the searches overlap.
+inline char* put_row(char* dst, const double* v, Eigen::Index count, Eigen::Index stride,
+                     int precision) {
+#ifdef MORO_HAVE_DRAGONBOX
+  if (precision == 0) {
+    Decimal dec[kRowChunk];
+    bool digits[kRowChunk];
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const double x = v[k * stride];
+      digits[k] = has_shortest_digits(x);  // false for inf and NaN too
+      if (digits[k]) dec[k] = decimal(x);
+    }
+    for (Eigen::Index k = 0; k < count; ++k) {
+      if (k) *dst++ = ',';
+      dst = digits[k] ? layout(dst, dec[k]) : put_number(dst, v[k * stride], 0);
+    }
+    return dst;
+  }
+#endif
+  for (Eigen::Index k = 0; k < count; ++k) {
+    if (k) *dst++ = ',';
+    dst = put_number(dst, v[k * stride], precision);
+  }
+  return dst;
+}
 }  // namespace
 
 void append_number(std::string& out, double v, int precision) {
@@ -310,13 +385,12 @@ JsonWriter& JsonWriter::null() {
 JsonWriter& JsonWriter::vector(const Eigen::Ref<const Eigen::VectorXd>& v) {
   separate();
   out_.push_back('[');
-  char text[kRowChunk * kNumberRoom];
+  char text[kRowChunk * kNumberRoom + 1];
   for (Eigen::Index i = 0; i < v.size(); i += kRowChunk) {
     char* p = text;
-    for (Eigen::Index k = i; k < std::min(v.size(), i + kRowChunk); ++k) {
-      if (k) *p++ = ',';
-      p = put_number(p, v(k), precision_);
-    }
+    if (i) *p++ = ',';
+    p = put_row(p, v.data() + i * v.innerStride(), std::min(kRowChunk, v.size() - i),
+                v.innerStride(), precision_);
     out_.append(text, static_cast<size_t>(p - text));
   }
   out_.push_back(']');
@@ -326,18 +400,19 @@ JsonWriter& JsonWriter::vector(const Eigen::Ref<const Eigen::VectorXd>& v) {
 JsonWriter& JsonWriter::matrix(const Eigen::Ref<const Eigen::MatrixXd>& M) {
   separate();
   out_.push_back('[');
-  char text[kRowChunk * kNumberRoom + 2];
+  char text[kRowChunk * kNumberRoom + 3];
   for (Eigen::Index r = 0; r < M.rows(); ++r) {
     char* p = text;
     if (r) *p++ = ',';
     *p++ = '[';
-    for (Eigen::Index c = 0; c < M.cols(); ++c) {
-      if (c) *p++ = ',';
-      if (c && c % kRowChunk == 0) {  // a long row: flush the chunk
+    for (Eigen::Index c = 0; c < M.cols(); c += kRowChunk) {  // a long row: chunk by chunk
+      if (c) {
+        *p++ = ',';
         out_.append(text, static_cast<size_t>(p - text));
         p = text;
       }
-      p = put_number(p, M(r, c), precision_);
+      p = put_row(p, M.data() + r + c * M.outerStride(), std::min(kRowChunk, M.cols() - c),
+                  M.outerStride(), precision_);
     }
     *p++ = ']';
     out_.append(text, static_cast<size_t>(p - text));
