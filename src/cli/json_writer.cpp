@@ -23,6 +23,7 @@ constexpr char kPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
+#ifndef __SSE2__  // write16 below has an SSE2 form
 inline void write4(char* p, std::uint32_t v) {  // v < 10^4, exactly 4 digits
   std::memcpy(p, kPairs + 2 * (v / 100), 2);
   std::memcpy(p + 2, kPairs + 2 * (v % 100), 2);
@@ -31,6 +32,7 @@ inline void write8(char* p, std::uint32_t v) {  // v < 10^8, exactly 8 digits
   write4(p, v / 10000);
   write4(p + 4, v % 10000);
 }
+#endif
 
 constexpr std::uint64_t kPow10[] = {1,
                                     10,
