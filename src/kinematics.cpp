@@ -195,8 +195,8 @@ __attribute__((target("avx2"))) void chain_avx2(const Robot& robot, const double
 }  // namespace
 
 void forward(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, Frames& out) {
-  robot.check_configuration_size(q.size());
   const int n = robot.dof();
+  if (q.size() != n) robot.check_configuration_size(q.size());
   if (out.dof() != n) out = Frames(n);
 
   out.axis_shift_ = robot.convention() == Convention::Classic ? 0 : 1;
