@@ -11,7 +11,7 @@ inline constexpr double kSincosVectorBound = 1e6;
 // (measured at most 0.86 ulp; glibc's sin/cos, 0.52 ulp: the two differ in the last bit for
 // about 1.7% of angles), tests/unit/test_sincos.cpp; sin x = x and cos x = 1 for |x| < 2^-27
 // (subnormals and -0 included), as correctly rounded. Two angles per SSE2 register, four per
-// AVX register where the CPU has AVX: the same bits on every x86-64 (no fused multiply-add).
+// AVX2 register where the CPU has AVX2: the same bits on every x86-64 (no fused multiply-add).
 void sincos_batch(const double* x, double* s, double* c, int n);
 
 // The SSE2 path alone, for tests: sincos_batch must give the same bits.

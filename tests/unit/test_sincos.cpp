@@ -133,7 +133,7 @@ TEST(Sincos, IndependentOfBatchLayout) {
   }
 }
 
-// The AVX path (where the CPU has it) and the SSE2 path give the same bits, so moro's output
+// The AVX2 path (where the CPU has it) and the SSE2 path give the same bits, so moro's output
 // does not depend on the machine.
 TEST(Sincos, SameBitsOnEveryPath) {
   std::mt19937_64 rng(9);
