@@ -34,19 +34,23 @@ find_package(Threads REQUIRED)
 # The kinematics library: model, forward pass, Jacobians, analysis, robot-file loader.
 file(GLOB MORO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(moro STATIC ${MORO_LIB_SOURCES})
-# The Jacobi sweeps of the singular values run in SIMD lanes (src/jacobi_lanes.hpp); the lanes
-# must round exactly as the scalar sweep, so neither file lets the compiler form FMAs. The AVX
-# lanes are compiled in a file of their own, called only where the CPU has AVX, without the
-# precompiled Eigen header so that nothing of Eigen is compiled for AVX.
-# The forward pass, the Jacobian fill and the sines and cosines have SIMD copies of their own
-# (src/vec3_lanes.hpp, src/sincos_lanes.hpp) under the same rule.
-set_source_files_properties(src/analysis.cpp src/kinematics.cpp src/jacobian.cpp src/sincos.cpp
-                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The library's SIMD copies (the Jacobi sweeps of the singular values, src/jacobi_lanes.hpp; the
+# forward pass and the Jacobian fill, src/vec3_lanes.hpp; the sines and cosines,
+# src/sincos_lanes.hpp) must round exactly as the scalar code beside them, so no file of the
+# library lets the compiler fuse a multiply into an add, in any build (-march=native included).
+# It is set on the whole target, precompiled header included: set on a file alone, GCC still
+# fuses what it inlines from a header precompiled without it. The AVX lanes are compiled in a
+# file of their own, called only where the CPU has AVX, without the precompiled Eigen header so
+# that nothing of Eigen is compiled for AVX.
 include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-ffp-contract=off MORO_HAVE_FP_CONTRACT_OFF)
+if(MORO_HAVE_FP_CONTRACT_OFF)
+  target_compile_options(moro PRIVATE -ffp-contract=off)
+endif()
 check_cxx_compiler_flag(-mavx MORO_HAVE_MAVX)
 if(MORO_HAVE_MAVX)
   set_source_files_properties(src/jacobi_lanes_avx.cpp PROPERTIES
-                              COMPILE_OPTIONS "-mavx;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
+                              COMPILE_OPTIONS -mavx SKIP_PRECOMPILE_HEADERS ON)
   set_source_files_properties(src/analysis.cpp PROPERTIES COMPILE_DEFINITIONS MORO_AVX_LANES=1)
 else()
   set_source_files_properties(src/jacobi_lanes_avx.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

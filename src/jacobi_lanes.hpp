@@ -3,8 +3,8 @@
 // roots (about 80 ns here); the same chain on a vector of lanes costs little more, so lanes give
 // several matrices for about the time of one (6 x 6: 6.5 us scalar, 2.7 us per matrix on 4 lanes,
 // 2.1 us on 8). Every lane does exactly the floating-point operations of the scalar sweep on its
-// own matrix: IEEE operations round the same in a lane as in a scalar register, and both files
-// are compiled with -ffp-contract=off, so that no FMA is formed in one and not the other (with
+// own matrix: IEEE operations round the same in a lane as in a scalar register, and the library
+// is compiled with -ffp-contract=off, so that no FMA is formed in one and not the other (with
 // -mfma, GCC fuses vector and scalar code differently). Where the scalar code branches, every
 // lane computes both sides and keeps its own (masked lanes may raise FP flags the scalar code
 // would not; nothing reads them). So each lane's diagonal is bit for bit the scalar one. A lane

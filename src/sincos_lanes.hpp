@@ -10,8 +10,8 @@
 // Taylor series to x^17 / x^18, whose truncation is below 2^-63 relative on |y| <= pi/4; the
 // first-order correction for lo; cos's 1 - y^2/2 with y^2 as an exact product (Dekker) and the
 // rounding error of 1 - hz recovered. Each result is the rounding of hi plus a small sum, so
-// its error stays just above half an ulp (0.86 measured). No fused multiply-add (the files that
-// use it are compiled with -ffp-contract=off), so the bits are the same on every machine.
+// its error stays just above half an ulp (0.86 measured). No fused multiply-add (the library is
+// compiled with -ffp-contract=off), so the bits are the same on every machine.
 //
 // Everything here has internal linkage: the AVX2 copies inline it, and the linker must never
 // pick an AVX2 instance for the baseline code.

@@ -1,8 +1,8 @@
 // 3-vectors in one SIMD register (x, y, z in lanes 0-2, lane 3 unused) for the forward pass and
 // the Jacobian fill. Each lane does the IEEE operations of the Eigen Vector3d expression it
-// replaces, in the same order, so the bits are the same; the files using it are compiled without
-// FMA contraction (CMakeLists.txt) so that no build fuses a product into a sum in one path and
-// not in the other. Callers compile their loops twice, for the x86-64 baseline (a Vec3 is two
+// replaces, in the same order, so the bits are the same; the library is compiled without FMA
+// contraction (CMakeLists.txt), so that no build fuses a product into a sum in one path and not
+// in the other. Callers compile their loops twice, for the x86-64 baseline (a Vec3 is two
 // SSE2 registers) and for AVX2 (one ymm register, vpermpd for the cross product), and pick the
 // AVX2 copy where the CPU has it: the same bits either way.
 #pragma once
@@ -10,7 +10,8 @@
 #include <atomic>
 #include <cstring>
 
-// Vec3 values are passed only between always-inlined functions: no ABI is involved.
+// Vec3 values are passed only between always-inlined functions: no ABI is involved. (The
+// pragma holds for the rest of the including file: the warning would come at its call sites.)
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #if defined(__x86_64__) && defined(__GNUC__)

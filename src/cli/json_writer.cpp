@@ -23,7 +23,7 @@ constexpr char kPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-#ifndef __SSE2__  // write16 below has an SSE2 form
+#ifndef __SSE2__                                // write16 below has an SSE2 form
 inline void write4(char* p, std::uint32_t v) {  // v < 10^4, exactly 4 digits
   std::memcpy(p, kPairs + 2 * (v / 100), 2);
   std::memcpy(p + 2, kPairs + 2 * (v % 100), 2);
@@ -69,7 +69,8 @@ inline void write16(char* q, std::uint64_t d) {
 #ifdef __SSE2__
   // All 16 digits side by side in one register, one 16-byte store: a quarter of the instructions
   // of pairs from a table. Each step splits every number of a lane in two by a multiply-high
-  // with a rounded-up reciprocal, exact in the range noted (tests/unit/test_json_number.cpp).
+  // with a rounded-up reciprocal, exact in the range noted (checked against division on every
+  // value of each half, and through the formatted numbers by tests/unit/test_json_number.cpp).
   const __m128i v = _mm_set_epi64x(static_cast<long long>(r % 100000000),
                                    static_cast<long long>(r / 100000000));  // two 8-digit halves
   // 4 + 4 digits: q = v * ceil(2^45 / 10^4) >> 45 for v < 10^8.
@@ -92,8 +93,8 @@ inline void write16(char* q, std::uint64_t d) {
 #endif
 }
 
-// Writes the n digits of s (< 10^17) at q, then 17 - n zeros past them, which the caller's end
-// leaves out (q needs 17 writable bytes).
+// Writes the n digits of s (< 10^17) at q, then 17 - n zeros (q needs 17 writable bytes): the
+// caller's end keeps those an integer needs and leaves the rest out.
 __attribute__((always_inline)) inline void write_digits(char* q, std::uint64_t s, int n) {
   const std::uint64_t d = s * kPow10[17 - n];
   q[0] = static_cast<char>('0' + d / 10000000000000000u);

@@ -87,6 +87,58 @@ TEST(JsonNumber, RandomDoublesMatchToChars) {
   }
 }
 
+// Rows go out a chunk of 16 numbers at a time, their digits found before they are laid out:
+// long rows, strided matrix rows and the numbers that take the other paths (0, -0, null, beyond
+// 2^53) must still give the numbers' own texts, comma-separated.
+TEST(JsonNumber, LongRowsMatchToChars) {
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> e10(-30, 30);
+  auto value = [&](int k) {
+    switch (k % 9) {
+      case 0:
+        return 0.0;
+      case 1:
+        return -0.0;
+      case 2:
+        return std::numeric_limits<double>::quiet_NaN();
+      case 3:
+        return 1e300 * unit(rng);
+      default:
+        return unit(rng) * std::pow(10.0, e10(rng));
+    }
+  };
+  auto text = [](double v, int precision) {
+    if (!std::isfinite(v)) return std::string("null");
+    char buf[64];
+    const auto r = precision > 0 ? std::to_chars(buf, buf + sizeof buf, v + 0.0,
+                                                 std::chars_format::general, precision)
+                                 : std::to_chars(buf, buf + sizeof buf, v + 0.0);
+    return std::string(buf, r.ptr);
+  };
+  for (const int precision : {0, 5}) {
+    for (const int n : {1, 15, 16, 17, 33, 40}) {
+      Eigen::VectorXd v(n);
+      for (int k = 0; k < n; ++k) v[k] = value(k + n);
+      Eigen::MatrixXd M(3, n);
+      for (Eigen::Index k = 0; k < M.size(); ++k) M(k) = value(static_cast<int>(k) * 7 + 1);
+      std::string expected_v = "[", expected_m = "[";
+      for (int k = 0; k < n; ++k) expected_v += (k ? "," : "") + text(v[k], precision);
+      for (int r = 0; r < 3; ++r) {
+        expected_m += r ? ",[" : "[";
+        for (int c = 0; c < n; ++c) expected_m += (c ? "," : "") + text(M(r, c), precision);
+        expected_m += "]";
+      }
+      std::string out;
+      moro::cli::JsonWriter(out, precision).vector(v);
+      EXPECT_EQ(out, expected_v + "]") << n << " numbers, precision " << precision;
+      out.clear();
+      moro::cli::JsonWriter(out, precision).matrix(M);
+      EXPECT_EQ(out, expected_m + "]") << "3 x " << n << ", precision " << precision;
+    }
+  }
+}
+
 TEST(JsonNumber, NonFinitePrintsNull) {
   EXPECT_EQ(ours(std::numeric_limits<double>::quiet_NaN()), "null");
   EXPECT_EQ(ours(-std::numeric_limits<double>::infinity()), "null");
