@@ -13,25 +13,26 @@ namespace moro {
 namespace detail {
 std::atomic<int> avx2_lanes_state{-1};
 
-bool ask_avx2_lanes() {
+namespace {
+bool cpu_has_avx2() {
 #if MORO_VEC3_AVX2
-  const bool has = __builtin_cpu_supports("avx2");
+  return __builtin_cpu_supports("avx2");
 #else
-  const bool has = false;
+  return false;
 #endif
+}
+}  // namespace
+
+bool ask_avx2_lanes() {
   int unknown = -1;
   // A test that turned the copies off before the first call keeps them off.
-  avx2_lanes_state.compare_exchange_strong(unknown, has ? 1 : 0, std::memory_order_relaxed);
+  avx2_lanes_state.compare_exchange_strong(unknown, cpu_has_avx2() ? 1 : 0,
+                                           std::memory_order_relaxed);
   return avx2_lanes_state.load(std::memory_order_relaxed) > 0;
 }
 
 void set_avx2_lanes_for_testing(bool enabled) {
-#if MORO_VEC3_AVX2
-  const bool has = __builtin_cpu_supports("avx2");
-#else
-  const bool has = false;
-#endif
-  avx2_lanes_state.store(enabled && has ? 1 : 0, std::memory_order_relaxed);
+  avx2_lanes_state.store(enabled && cpu_has_avx2() ? 1 : 0, std::memory_order_relaxed);
 }
 }  // namespace detail
 
@@ -54,16 +55,17 @@ using detail::ChainRow;
 // pi/2) stays exact at q = 0; a zero offset (the usual case) needs no addition.
 MORO_LANES_INLINE void joint_values(const ChainRow& r, double q, double sq, double cq, double& ct,
                                     double& st, double& d, bool& has_d) {
+  const DHTrig& t = r.trig;
   if (r.flags & ChainRow::kPrismatic) {
-    ct = r.ct;
-    st = r.st;
+    ct = t.ct;
+    st = t.st;
     d = q + r.d;
     has_d = d != 0;
     return;
   }
   if (r.flags & ChainRow::kOffset) {
-    ct = cq * r.ct - sq * r.st;
-    st = sq * r.ct + cq * r.st;
+    ct = cq * t.ct - sq * t.st;
+    st = sq * t.ct + cq * t.st;
   } else {
     ct = cq;
     st = sq;
@@ -95,18 +97,19 @@ MORO_LANES_INLINE void store_pose(const Columns& f, Pose& T) {
 MORO_LANES_INLINE void dh_step(const ChainRow& r, double ct, double st, double d, bool has_d,
                                Columns& f) {
   using detail::Vec3;
+  const DHTrig& t = r.trig;
   const Vec3 x = ct * f.x + st * f.y;
   const Vec3 yr = ct * f.y - st * f.x;
   Vec3 y, z;
   if (r.flags & ChainRow::kTwistSin0) {
-    y = r.ca * yr;
-    z = r.ca * f.z;
+    y = t.ca * yr;
+    z = t.ca * f.z;
   } else if (r.flags & ChainRow::kTwistCos0) {
-    y = r.sa * f.z;
-    z = -r.sa * yr;
+    y = t.sa * f.z;
+    z = -t.sa * yr;
   } else {
-    y = r.ca * yr + r.sa * f.z;
-    z = r.ca * f.z - r.sa * yr;
+    y = t.ca * yr + t.sa * f.z;
+    z = t.ca * f.z - t.sa * yr;
   }
   if (has_d) f.p += d * f.z;
   if (r.flags & ChainRow::kHasA) f.p += r.a * x;
@@ -120,16 +123,17 @@ MORO_LANES_INLINE void dh_step(const ChainRow& r, double ct, double st, double d
 MORO_LANES_INLINE void mdh_step(const ChainRow& r, double ct, double st, double d, bool has_d,
                                 Columns& f) {
   using detail::Vec3;
+  const DHTrig& t = r.trig;
   Vec3 y, z;  // y and z of Rx(alpha) applied to {i-1}
   if (r.flags & ChainRow::kTwistSin0) {
-    y = r.ca * f.y;
-    z = r.ca * f.z;
+    y = t.ca * f.y;
+    z = t.ca * f.z;
   } else if (r.flags & ChainRow::kTwistCos0) {
-    y = r.sa * f.z;
-    z = -r.sa * f.y;
+    y = t.sa * f.z;
+    z = -t.sa * f.y;
   } else {
-    y = r.ca * f.y + r.sa * f.z;
-    z = r.ca * f.z - r.sa * f.y;
+    y = t.ca * f.y + t.sa * f.z;
+    z = t.ca * f.z - t.sa * f.y;
   }
   if (r.flags & ChainRow::kHasA) f.p += r.a * f.x;
   if (has_d) f.p += d * z;

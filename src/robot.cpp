@@ -78,7 +78,7 @@ Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometr
   check_rigid(tool_.matrix(), "tool");
   has_base_ = base_.matrix() != Eigen::Matrix4d::Identity();
   has_tool_ = tool_.matrix() != Eigen::Matrix4d::Identity();
-  trig_.reserve(joints_.size());
+  chain_.reserve(joints_.size());
   for (size_t i = 0; i < joints_.size(); ++i) {
     const DHJoint& j = joints_[i];
     check_finite(j.a, i, "a");
@@ -98,7 +98,6 @@ Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometr
     Trig t{};
     exact_sincos(j.alpha, t.sa, t.ca);
     exact_sincos(j.theta, t.st, t.ct);
-    trig_.push_back(t);
     using detail::ChainRow;
     unsigned flags = 0;
     if (j.type == JointType::Prismatic) flags |= ChainRow::kPrismatic;
@@ -109,7 +108,7 @@ Robot::Robot(std::vector<DHJoint> joints, std::string name, const Eigen::Isometr
       flags |= ChainRow::kTwistCos0;
     if (j.a != 0) flags |= ChainRow::kHasA;
     if (j.type == JointType::Revolute && j.d != 0) flags |= ChainRow::kHasD;
-    chain_.push_back(ChainRow{t.ca, t.sa, t.ct, t.st, j.a, j.d, flags});
+    chain_.push_back(ChainRow{t, j.a, j.d, flags});
   }
 }
 

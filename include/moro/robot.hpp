@@ -37,6 +37,13 @@ struct DHJoint {
   std::string name;
 };
 
+// Cosine and sine of the constant DH angles of a row, with multiples of pi/2 made exact so that
+// structural zeros of J stay exactly zero (cos(pi/2) -> 0, not 6e-17). Robot::trig(i) gives them.
+struct DHTrig {
+  double ca, sa;  // alpha
+  double ct, st;  // theta: the offset for revolute joints, the fixed angle for prismatic ones
+};
+
 class Robot;
 
 namespace detail {
@@ -52,7 +59,7 @@ struct ChainRow {
     kHasA = 16,      // a != 0
     kHasD = 32,      // revolute and d != 0 (a prismatic d_i is tested at each configuration)
   };
-  double ca, sa, ct, st;  // as Robot::Trig
+  DHTrig trig;
   double a, d;
   unsigned flags;
 };
@@ -86,21 +93,17 @@ class Robot {
   bool has_tool() const { return has_tool_; }
   Convention convention() const { return convention_; }
 
-  // Cosine and sine of the constant DH angles of row i (0-based index!), with multiples of
-  // pi/2 made exact so that structural zeros of J stay exactly zero (cos(pi/2) -> 0, not 6e-17).
-  struct Trig {
-    double ca, sa;  // alpha
-    double ct, st;  // theta: the offset for revolute joints, the fixed angle for prismatic ones
-  };
-  const Trig& trig(int row) const { return trig_[static_cast<size_t>(row)]; }
+  // Cosine and sine of the constant DH angles of row i (0-based index!), exact at multiples of
+  // pi/2 (DHTrig).
+  using Trig = DHTrig;
+  const Trig& trig(int row) const { return chain_[static_cast<size_t>(row)].trig; }
 
   // Throws std::invalid_argument "expected N joint values, got M" if q has the wrong size.
   void check_configuration_size(Eigen::Index size) const;
 
  private:
   std::vector<DHJoint> joints_;
-  std::vector<Trig> trig_;
-  std::vector<detail::ChainRow> chain_;
+  std::vector<detail::ChainRow> chain_;  // one per joint, in order
   friend const detail::ChainRow* detail::chain_rows(const Robot& robot);
   std::string name_;
   Eigen::Isometry3d base_;

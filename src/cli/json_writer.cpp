@@ -93,12 +93,18 @@ inline void write16(char* q, std::uint64_t d) {
 #endif
 }
 
-// Writes the n digits of s (< 10^17) at q, then 17 - n zeros (q needs 17 writable bytes): the
-// caller's end keeps those an integer needs and leaves the rest out.
-__attribute__((always_inline)) inline void write_digits(char* q, std::uint64_t s, int n) {
+// Writes the first of the n digits of s (< 10^17) at `first`, the others at rest[0..16), then
+// zeros up to rest + 16: the caller's end keeps those an integer needs and leaves the rest out.
+__attribute__((always_inline)) inline void write_split(char* first, char* rest, std::uint64_t s,
+                                                       int n) {
   const std::uint64_t d = s * kPow10[17 - n];
-  q[0] = static_cast<char>('0' + d / 10000000000000000u);
-  write16(q + 1, d);
+  *first = static_cast<char>('0' + d / 10000000000000000u);
+  write16(rest, d);
+}
+
+// The n digits of s (< 10^17) at q, then 17 - n zeros (q needs 17 writable bytes).
+__attribute__((always_inline)) inline void write_digits(char* q, std::uint64_t s, int n) {
+  write_split(q, q + 1, s, n);
 }
 
 // Whether shortest_chars lays out v's digits: v is not 0 and |v| < 2^53 (false for inf and NaN).
@@ -141,10 +147,8 @@ char* layout(char* p, const Decimal& dec) {
   const int lead = fixed_len <= sci_len ? x + 1 : 1;
   char* end;
   if (lead == 1) {
-    const std::uint64_t d = s * kPow10[17 - n];
-    p[0] = static_cast<char>('0' + d / 10000000000000000u);
+    write_split(p, p + 2, s, n);
     p[1] = '.';
-    write16(p + 2, d);
     end = n > 1 ? p + n + 1 : p + 1;
   } else {  // |v| >= 10 with a fraction: the integer part and the fraction apart
     const std::uint64_t scale = kPow10[n - lead];
